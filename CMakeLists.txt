@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(adlayer VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+
+# --- solver/: physics only, no graphics --------------------------------------
+# adl_core: units, parameters, norms, io, physics, finite differences.
+# adl_sph, adl_grid: the two dynamic solvers, each its own library.
+# adl_solver: all of them.
+file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
+     ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp)
+add_library(adl_core STATIC ${ADL_CORE_SOURCES})
+target_include_directories(adl_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(adl_core PUBLIC Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5)
+target_compile_definitions(adl_core PUBLIC ADL_VERSION="${PROJECT_VERSION}")
+add_library(adl_solver INTERFACE)
+target_link_libraries(adl_solver INTERFACE adl_core)
+foreach(module sph grid)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/${module}/*.cpp)
+  if(sources)
+    add_library(adl_${module} STATIC ${sources})
+    target_link_libraries(adl_${module} PUBLIC adl_core)
+    target_link_libraries(adl_solver INTERFACE adl_${module})
+  else()
+    add_library(adl_${module} INTERFACE)
+    target_link_libraries(adl_${module} INTERFACE adl_core)
+  endif()
+endforeach()
+
+# --- render/: drawing only, knows no physics ---------------------------------
+file(GLOB_RECURSE ADL_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
+if(ADL_RENDER_SOURCES)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
+  target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
+  target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB)
+endif()
+
+# --- app/: the adlayer program -------------------------------------------------
+add_subdirectory(app)
+
+# --- tests ---------------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

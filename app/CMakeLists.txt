@@ -1,0 +1,9 @@
+file(GLOB ADL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(adlayer ${ADL_APP_SOURCES})
+target_link_libraries(adlayer PRIVATE adl_solver)
+if(TARGET adl_render)
+  target_link_libraries(adlayer PRIVATE adl_render)
+  target_compile_definitions(adlayer PRIVATE ADL_HAVE_RENDER=1)
+endif()
+# The binary sits at the top of the build tree so the README commands can call build/adlayer.
+set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,37 @@
+#pragma once
+// Shared command-line handling of the run commands (fd, sph, grid):
+//   --set NAME=VALUE (repeatable; validated by the parameter table)
+//   --times T1,T2,... (t~; a "yr" suffix means years, e.g. 5.65e4yr)
+//   --out DIR
+// Bad input throws UsageError with a message naming the option and what is allowed.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+
+namespace adl::app {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  Params params;
+  std::vector<std::string> time_specs;  // as given; see times()
+  std::string out_dir;
+  std::vector<std::string> extra;       // options a command handles itself
+  // Output times in t~ (ascending), converted with the run's units.
+  std::vector<double> times() const;
+};
+
+// Parses the common options; options listed in `own` (with a value) go to `extra`
+// as "--name", "value" pairs; anything else is an error.
+RunOptions parse_run_options(const std::vector<std::string>& args,
+                             const std::vector<std::string>& own = {});
+double parse_time(const std::string& spec, const TildeUnits& u);
+// Creates DIR (and parents) and checks it is writable.
+void prepare_out_dir(const std::string& dir);
+
+}  // namespace adl::app

@@ -1,0 +1,310 @@
+#include "solver/fd/fd_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "solver/physics/layer.hpp"
+
+namespace adl {
+namespace {
+constexpr double kGrowth = 1.2;          // largest ratio of successive steps (BDF2 stable < 2.4)
+constexpr double kFirstStepFraction = 1e-3;  // first step as a fraction of dt_max
+constexpr double kNewtonTol = 1e-13;     // relative update of Phi
+constexpr int kNewtonMaxIter = 30;
+constexpr int kMaxHalvings = 40;
+}  // namespace
+
+// Thomas algorithm (no pivoting; the Jacobian of the implicit diffusion step is an
+// M-matrix). Eigen has no banded LU: its SparseLU on this tridiagonal system made
+// the whole Fig. 2 run about 4x slower (measured, docs/benchmarks.md).
+void solve_tridiagonal(const std::vector<double>& lower, const std::vector<double>& diag,
+                       const std::vector<double>& upper, std::vector<double>& rhs,
+                       std::vector<double>& work) {
+  const size_t n = diag.size();
+  double beta = diag[0];
+  rhs[0] /= beta;
+  for (size_t i = 1; i < n; ++i) {
+    work[i] = upper[i - 1] / beta;
+    beta = diag[i] - lower[i] * work[i];
+    rhs[i] = (rhs[i] - lower[i] * rhs[i - 1]) / beta;
+  }
+  for (size_t i = n - 1; i-- > 0;) rhs[i] -= work[i + 1] * rhs[i + 1];
+}
+
+namespace {
+double log_cosh(double u) {
+  const double a = std::abs(u);
+  return a + std::log1p(std::exp(-2.0 * a)) - std::log(2.0);
+}
+}  // namespace
+
+GridMap::GridMap(double x_max) {
+  x_max_ = x_max;
+  if (x_max <= kFineEdge) {  // all fine: uniform
+    A_ = x_max, r_ = 1.0;
+    return;
+  }
+  A_ = kFineEdge / kFineFraction;
+  const double G = 0.5 + 0.5 * kBlendWidth *
+                             (log_cosh((1.0 - kFineFraction) / kBlendWidth) -
+                              log_cosh(kFineFraction / kBlendWidth));
+  r_ = 1.0 + (x_max / A_ - 1.0) / G;
+  if (r_ < 1.0) A_ = x_max, r_ = 1.0;
+}
+
+double GridMap::x(double xi) const {
+  if (r_ == 1.0) return A_ * xi;
+  const double w = kBlendWidth, f = kFineFraction;
+  return A_ * (xi + (r_ - 1.0) * (0.5 * xi + 0.5 * w * (log_cosh((xi - f) / w) - log_cosh(f / w))));
+}
+
+double GridMap::dx_dxi(double xi) const {
+  if (r_ == 1.0) return A_;
+  return A_ * (1.0 + (r_ - 1.0) * 0.5 * (1.0 + std::tanh((xi - kFineFraction) / kBlendWidth)));
+}
+
+FdConfig FdConfig::from(const Params& p) {
+  FdConfig c;
+  c.alpha0 = p.real("alpha0");
+  c.eps = p.tilde_units().eps_tilde;
+  c.points = static_cast<int>(p.integer("fd_points"));
+  c.zmax_zinf = p.real("fd_zmax");
+  c.dt_max = p.real("fd_dt_max");
+  return c;
+}
+
+FdSolver::FdSolver(const FdConfig& cfg) : cfg_(cfg), n_(static_cast<size_t>(cfg.points)) {
+  if (n_ < 4) throw std::invalid_argument("fd: need at least 4 grid points");
+  const double zinf = 1.0 + cfg_.alpha0;  // z_inf in tilde units
+  const GridMap map(cfg_.zmax_zinf);
+  dxi_ = 1.0 / double(n_ - 1);
+  x_.resize(n_);
+  dx_dxi_.resize(n_);
+  z0_.resize(n_);
+  s_.resize(n_);
+  q_.resize(n_);
+  ds_.resize(n_);
+  vol_.resize(n_);
+  for (size_t i = 0; i < n_; ++i) {
+    const double xi = dxi_ * double(i);
+    x_[i] = map.x(xi);
+    dx_dxi_[i] = map.dx_dxi(xi);
+    z0_[i] = zinf * x_[i];
+    s_[i] = std::tanh(x_[i]);
+    const double c = std::cosh(x_[i]);
+    q_[i] = 1.0 / (c * c);  // 1 - s^2 without cancellation
+  }
+  for (size_t i = 0; i + 1 < n_; ++i)
+    ds_[i] = std::sinh(x_[i + 1] - x_[i]) / (std::cosh(x_[i]) * std::cosh(x_[i + 1]));
+  const double xl = x_[n_ - 1];
+  ds_[n_ - 1] = 2.0 * std::exp(-2.0 * xl) / (1.0 + std::exp(-2.0 * xl));  // 1 - tanh x
+  vol_[0] = 0.5 * ds_[0];
+  for (size_t i = 1; i < n_; ++i) vol_[i] = 0.5 * (ds_[i - 1] + ds_[i]);
+
+  // Initial state: B^2 = alpha0 rho, rho = (1 - s^2)/(1 + alpha0), eqs. (20)-(21).
+  phi_.resize(n_);
+  B_.resize(n_);
+  for (size_t i = 0; i < n_; ++i) {
+    const double rho = q_[i] / zinf;
+    B_[i] = std::sqrt(cfg_.alpha0 * rho);
+    phi_[i] = B_[i] / rho;
+  }
+  phi_prev_ = phi_;
+  dt_max_ = cfg_.dt_max;
+  for (auto* v : {&rhs_, &K_, &dK_, &dBdphi_, &res_, &phi_new_, &B_new_, &lower_, &diag_, &upper_,
+                  &work_})
+    v->assign(n_, 0.0);
+}
+
+// B from Phi = B/rho and B^2 + rho = q (eq. 18): the positive root of Phi B^2 + B - Phi q = 0.
+void FdSolver::compute_B(const std::vector<double>& phi, std::vector<double>& B) const {
+  for (size_t i = 0; i < n_; ++i) {
+    const double p = phi[i], q = q_[i];
+    B[i] = 2.0 * p * q / (1.0 + std::sqrt(1.0 + 4.0 * p * p * q));
+  }
+}
+
+// K = B^2 / (rho^{1/2} + eps rho^{-2}) and dK/dB along eq. (18) (drho/dB = -2B).
+double FdSolver::coefficient(double B, size_t i, double* dK_dB) const {
+  const double rho = q_[i] - B * B;
+  if (rho <= 0.0) {
+    *dK_dB = 0.0;
+    return 0.0;
+  }
+  const double sr = std::sqrt(rho);
+  const double D = layer::drift_denominator(rho, cfg_.eps);
+  const double dD_drho = 0.5 / sr - 2.0 * cfg_.eps / (rho * rho * rho);
+  const double K = B * B / D;
+  *dK_dB = 2.0 * B / D + 2.0 * B * B * B * dD_drho / (D * D);
+  return K;
+}
+
+void FdSolver::step(double dt_try) {
+  const size_t n = n_;
+  for (int attempt = 0; attempt <= kMaxHalvings; ++attempt, dt_try *= 0.5) {
+    const double dt = dt_try;
+    // Variable-step BDF2 coefficients (first step: implicit Euler).
+    double c0 = 1.0, c1 = 1.0, c2 = 0.0;
+    if (steps_ > 0) {
+      const double w = dt / dt_prev_;
+      c0 = (1.0 + 2.0 * w) / (1.0 + w);
+      c1 = 1.0 + w;
+      c2 = w * w / (1.0 + w);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      rhs_[i] = c1 * phi_[i] - c2 * phi_prev_[i];
+      const double extrap = steps_ > 0 ? dt / dt_prev_ * (phi_[i] - phi_prev_[i]) : 0.0;
+      phi_new_[i] = std::max(phi_[i] + extrap, 0.5 * phi_[i]);  // predictor
+    }
+    bool converged = false;
+    for (int it = 0; it < kNewtonMaxIter && !converged; ++it) {
+      ++newton_total_;
+      compute_B(phi_new_, B_new_);
+      for (size_t i = 0; i < n; ++i) {
+        K_[i] = coefficient(B_new_[i], i, &dK_[i]);
+        const double rho = q_[i] - B_new_[i] * B_new_[i];
+        dBdphi_[i] = rho * rho / (rho + 2.0 * B_new_[i] * B_new_[i]);
+      }
+      // Residual R = c0 Phi - rhs - dt (F_i - F_{i-1}) / vol_i and its tridiagonal Jacobian.
+      double F_left = 0.0, dFl_dBl = 0.0, dFl_dBr = 0.0;  // face i-1/2 (mid-plane: zero flux)
+      for (size_t i = 0; i < n; ++i) {
+        const double Br = (i + 1 < n) ? B_new_[i + 1] : 0.0;  // surface node: B = 0
+        const double Kr = (i + 1 < n) ? K_[i + 1] : 0.0;
+        const double dKr = (i + 1 < n) ? dK_[i + 1] : 0.0;
+        const double Kf = 0.5 * (K_[i] + Kr);
+        const double gB = (Br - B_new_[i]) / ds_[i];
+        const double F_right = Kf * gB;
+        const double dFr_dBi = 0.5 * dK_[i] * gB - Kf / ds_[i];
+        const double dFr_dBr = 0.5 * dKr * gB + Kf / ds_[i];
+        res_[i] = c0 * phi_new_[i] - rhs_[i] - dt * (F_right - F_left) / vol_[i];
+        const double a = dt / vol_[i];
+        // d R_i / d Phi_j = c0 delta_ij - a (dF_r/dB_j - dF_l/dB_j) dB_j/dPhi_j
+        diag_[i] = c0 - a * (dFr_dBi - dFl_dBr) * dBdphi_[i];
+        lower_[i] = i > 0 ? a * dFl_dBl * dBdphi_[i - 1] : 0.0;
+        upper_[i] = i + 1 < n ? -a * dFr_dBr * dBdphi_[i + 1] : 0.0;
+        F_left = F_right;
+        dFl_dBl = dFr_dBi;
+        dFl_dBr = dFr_dBr;
+      }
+      for (size_t i = 0; i < n; ++i) res_[i] = -res_[i];
+      solve_tridiagonal(lower_, diag_, upper_, res_, work_);  // res_ <- Newton update
+      double worst = 0.0;
+      bool finite = true;
+      for (size_t i = 0; i < n; ++i) {
+        const double d = res_[i];
+        if (!std::isfinite(d)) finite = false;
+        worst = std::max(worst, std::abs(d) / std::max(phi_new_[i], 1e-300));
+        phi_new_[i] = std::max(phi_new_[i] + d, 0.1 * phi_new_[i]);  // keep B, rho > 0
+      }
+      if (!finite) break;
+      converged = worst < kNewtonTol || (it > 2 && worst < 1e3 * kNewtonTol);
+    }
+    if (!converged) continue;
+    phi_prev_.swap(phi_);
+    phi_.swap(phi_new_);
+    compute_B(phi_, B_);
+    t_ += dt;
+    dt_prev_ = dt;
+    ++steps_;
+    return;
+  }
+  throw std::runtime_error("fd: Newton iteration failed to converge at t~ = " + std::to_string(t_) +
+                           " even with a step of " + std::to_string(dt_try) +
+                           "; try a larger fd_points or a smaller fd_dt_max");
+}
+
+void FdSolver::advance_to(double t_target) {
+  while (t_ < t_target - 1e-13 * std::max(1.0, t_target)) {
+    double dt = steps_ == 0 ? kFirstStepFraction * dt_max_ : std::min(dt_max_, kGrowth * dt_prev_);
+    const double remaining = t_target - t_;
+    if (dt >= remaining) dt = remaining;
+    else if (2.0 * dt > remaining) dt = 0.5 * remaining;
+    step(dt);
+    if (std::abs(t_ - t_target) < 1e-13 * std::max(1.0, t_target)) t_ = t_target;
+  }
+}
+
+double FdSolver::flux() const {
+  double m = 0.0;
+  for (size_t i = 0; i < n_; ++i) m += phi_[i] * vol_[i];
+  return m;
+}
+
+double FdSolver::surface_flux() const {
+  double dK;
+  const size_t l = n_ - 1;
+  const double K = coefficient(B_[l], l, &dK);
+  return 0.5 * K * (0.0 - B_[l]) / ds_[l];
+}
+
+Profile FdSolver::profile() const {
+  Profile p;
+  p.t_tilde = t_;
+  const size_t n = n_;
+  p.z.resize(n);
+  p.sigma = s_;
+  p.rho.resize(n);
+  p.B = B_;
+  p.vd.assign(n, 0.0);
+  p.v.assign(n, 0.0);
+  const double h = dxi_;
+  for (size_t i = 0; i < n; ++i) p.rho[i] = phi_[i] > 0.0 ? B_[i] / phi_[i] : q_[i];
+  // z(s) from dz/dxi = q x'(xi) / rho (ds/dx = q for s = tanh x), trapezoidal rule, eq. (17).
+  p.z[0] = 0.0;
+  for (size_t i = 1; i < n; ++i)
+    p.z[i] = p.z[i - 1] + 0.5 * h * (q_[i - 1] * dx_dxi_[i - 1] / p.rho[i - 1] +
+                                     q_[i] * dx_dxi_[i] / p.rho[i]);
+  // v_d = -(1/D) dB^2/ds, eq. (19), with dB^2/ds = (dB^2/dxi) / (q x'), second order in xi.
+  std::vector<double> b2(n);
+  for (size_t i = 0; i < n; ++i) b2[i] = B_[i] * B_[i];
+  for (size_t i = 1; i < n; ++i) {
+    const double d = (i + 1 < n) ? (b2[i + 1] - b2[i - 1]) / (2.0 * h)
+                                 : (3.0 * b2[i] - 4.0 * b2[i - 1] + b2[i - 2]) / (2.0 * h);
+    p.vd[i] = -d / (q_[i] * dx_dxi_[i]) / layer::drift_denominator(p.rho[i], cfg_.eps);
+  }
+  // Quasi-static contraction speed v = dz/dt at fixed s = int_0^s d(1/rho)/dt ds,
+  // with d(1/rho)/dt = 2 B (dB/dPhi) (dPhi/dt) / rho^2 and dPhi/dt from eq. (16).
+  std::vector<double> rate(n);
+  double F_left = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    double dK;
+    const double Ki = coefficient(B_[i], i, &dK);
+    double Kr = 0.0, Br = 0.0;
+    if (i + 1 < n) Br = B_[i + 1], Kr = coefficient(Br, i + 1, &dK);
+    const double F_right = 0.5 * (Ki + Kr) * (Br - B_[i]) / ds_[i];
+    const double dphi_dt = (F_right - F_left) / vol_[i];
+    F_left = F_right;
+    const double rho = p.rho[i], B = B_[i];
+    rate[i] = 2.0 * B * (rho * rho / (rho + 2.0 * B * B)) * dphi_dt / (rho * rho) * q_[i] *
+              dx_dxi_[i];
+  }
+  for (size_t i = 1; i < n; ++i) p.v[i] = p.v[i - 1] + 0.5 * h * (rate[i - 1] + rate[i]);
+  return p;
+}
+
+Diagnostics FdSolver::diagnostics() const {
+  Diagnostics d;
+  d.steps = steps_;
+  d.dt = dt_prev_;
+  d.limiter = dt_prev_ >= dt_max_ ? "fd_dt_max" : "growth from the first step";
+  const Profile p = profile();
+  double z_half = 0.0;
+  const double half = 0.5 * p.rho[0];
+  for (size_t i = 1; i < p.size(); ++i)
+    if (p.rho[i] <= half) {
+      const double f = (p.rho[i - 1] - half) / (p.rho[i - 1] - p.rho[i]);
+      z_half = p.z[i - 1] + f * (p.z[i] - p.z[i - 1]);
+      break;
+    }
+  d.values = {{"B_c", p.B[0]},
+              {"rho_c", p.rho[0]},
+              {"flux", flux()},
+              {"z_half", z_half},
+              {"surface_flux", surface_flux()},
+              {"newton_iterations", double(newton_total_)}};
+  return d;
+}
+
+}  // namespace adl

@@ -1,0 +1,46 @@
+#pragma once
+// The one interface of adlayer's solvers (quasi-static finite differences,
+// dynamic grid, two-fluid SPH). Profiles are plain arrays in tilde units
+// (paper eq. 15); conversion to SI lives in solver/units.hpp.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace adl {
+
+// A profile from the mid-plane outward, tilde units (eq. 15).
+struct Profile {
+  double t_tilde = 0.0;
+  std::vector<double> z;      // z~
+  std::vector<double> sigma;  // sigma~ (Lagrangian coordinate), where defined
+  std::vector<double> rho;    // rho~
+  std::vector<double> B;      // B~
+  std::vector<double> vd;     // v_d~ (drift, in the v_d unit of eq. 15)
+  std::vector<double> v;      // neutral velocity, z~ per t~ (zero when quasi-static)
+  size_t size() const { return z.size(); }
+};
+
+// Named scalar facts about the state: conserved quantities, step counts, ...
+struct Diagnostics {
+  long steps = 0;
+  double dt = 0.0;                 // last step, t~
+  std::string limiter;             // what limited the last step
+  std::vector<std::pair<std::string, double>> values;
+  double get(const std::string& name) const {
+    for (const auto& [k, v] : values)
+      if (k == name) return v;
+    return 0.0;
+  }
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+  virtual void advance_to(double t_tilde) = 0;
+  virtual double time() const = 0;  // t~
+  virtual Profile profile() const = 0;
+  virtual Diagnostics diagnostics() const = 0;
+};
+
+}  // namespace adl
