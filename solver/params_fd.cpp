@@ -12,7 +12,7 @@ std::vector<ParamSpec> fd_param_specs() {
       {"fd_zmax", "z_inf", K::Real, 11.0, 4.0, 30.0,
        "outer grid point, as initial z / z_inf; the last cell reaches the surface sigma~ = 1",
        "fd"},
-      {"fd_dt_max", "t~", K::Real, 0.05, 1e-6, 1.0,
+      {"fd_dt_max", "t~", K::Real, 0.02, 1e-6, 1.0,
        "largest time step of the finite-difference solver (BDF2), in tilde time units", "fd"},
   };
 }

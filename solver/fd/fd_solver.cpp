@@ -251,11 +251,11 @@ Profile FdSolver::profile() const {
   p.v.assign(n, 0.0);
   const double h = dxi_;
   for (size_t i = 0; i < n; ++i) p.rho[i] = phi_[i] > 0.0 ? B_[i] / phi_[i] : q_[i];
-  // z(s) from dz/dxi = q x'(xi) / rho (ds/dx = q for s = tanh x), trapezoidal rule, eq. (17).
+  // z(s) from dz/dx = q / rho (ds/dx = q for s = tanh x), trapezoidal rule in x, eq. (17);
+  // exact for the initial state, where q / rho = 1 + alpha0.
   p.z[0] = 0.0;
   for (size_t i = 1; i < n; ++i)
-    p.z[i] = p.z[i - 1] + 0.5 * h * (q_[i - 1] * dx_dxi_[i - 1] / p.rho[i - 1] +
-                                     q_[i] * dx_dxi_[i] / p.rho[i]);
+    p.z[i] = p.z[i - 1] + 0.5 * (x_[i] - x_[i - 1]) * (q_[i - 1] / p.rho[i - 1] + q_[i] / p.rho[i]);
   // v_d = -(1/D) dB^2/ds, eq. (19), with dB^2/ds = (dB^2/dxi) / (q x'), second order in xi.
   std::vector<double> b2(n);
   for (size_t i = 0; i < n; ++i) b2[i] = B_[i] * B_[i];

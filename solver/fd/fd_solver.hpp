@@ -41,7 +41,7 @@ struct FdConfig {
   double eps = 0.0;          // eps~ of eq. (15)
   int points = 2000;         // nodes from the mid-plane to zmax
   double zmax_zinf = 8.0;    // outer node, initial z / z_inf
-  double dt_max = 0.05;      // largest time step, t~
+  double dt_max = 0.02;      // largest time step, t~
   static FdConfig from(const Params& p);
 };
 
