@@ -53,6 +53,13 @@ endif()
 # --- app/: the adlayer program -------------------------------------------------
 add_subdirectory(app)
 
+# --- benchmarks (Google Benchmark; results in docs/benchmarks.md) ---------------
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_fd bench/bench_fd.cpp)
+  target_link_libraries(bench_fd PRIVATE adl_core benchmark::benchmark)
+endif()
+
 # --- tests ---------------------------------------------------------------------
 include(CTest)
 if(BUILD_TESTING)

@@ -16,9 +16,10 @@ constexpr int kNewtonMaxIter = 30;
 constexpr int kMaxHalvings = 40;
 }  // namespace
 
-// Thomas algorithm (no pivoting; the Jacobian of the implicit diffusion step is an
-// M-matrix). Eigen has no banded LU: its SparseLU on this tridiagonal system made
-// the whole Fig. 2 run about 4x slower (measured, docs/benchmarks.md).
+// Thomas algorithm (no pivoting; the Jacobian of the implicit diffusion step is
+// diagonally dominant). Eigen has no banded LU; its SparseLU (natural ordering,
+// pattern analysed once) on this tridiagonal system was about 5x slower per time
+// step at 1000 points (0.52 ms against 0.10 ms, docs/benchmarks.md).
 void solve_tridiagonal(const std::vector<double>& lower, const std::vector<double>& diag,
                        const std::vector<double>& upper, std::vector<double>& rhs,
                        std::vector<double>& work) {
