@@ -33,6 +33,16 @@ struct Diagnostics {
   }
 };
 
+// Everything a solver needs to continue bit-for-bit after a restart: named arrays and
+// scalars (code or tilde units as the solver keeps them), written to HDF5 by io/snapshot_h5.
+struct SolverState {
+  std::string solver;
+  std::vector<std::pair<std::string, std::vector<double>>> arrays;
+  std::vector<std::pair<std::string, double>> scalars;
+  const std::vector<double>& array(const std::string& name) const;  // throws naming it
+  double scalar(const std::string& name) const;                     // throws naming it
+};
+
 class Solver {
  public:
   virtual ~Solver() = default;
@@ -41,6 +51,13 @@ class Solver {
   virtual double time() const = 0;  // t~
   virtual Profile profile() const = 0;
   virtual Diagnostics diagnostics() const = 0;
+  // Exact restarts. The defaults throw std::runtime_error naming the solver.
+  virtual SolverState snapshot() const;
+  virtual void restore(const SolverState& state);
+  // A parameter changed mid-run: take what can change now into effect at the next step.
+  // Returns the names in `changed` that this solver cannot change mid-run (they act on restart).
+  virtual std::vector<std::string> update_parameters(const class Params& params,
+                                                     const std::vector<std::string>& changed);
 };
 
 }  // namespace adl

@@ -308,4 +308,55 @@ Diagnostics FdSolver::diagnostics() const {
   return d;
 }
 
+SolverState FdSolver::snapshot() const {
+  SolverState st;
+  st.solver = name();
+  st.arrays = {{"phi", phi_}, {"phi_prev", phi_prev_}};
+  st.scalars = {{"t_tilde", t_},          {"dt_prev", dt_prev_},       {"steps", double(steps_)},
+                {"newton_total", double(newton_total_)}, {"points", double(n_)},
+                {"alpha0", cfg_.alpha0}, {"zmax_zinf", cfg_.zmax_zinf}, {"eps", cfg_.eps},
+                {"dt_max", cfg_.dt_max}};
+  return st;
+}
+
+void FdSolver::restore(const SolverState& st) {
+  if (st.solver != name())
+    throw std::runtime_error("snapshot is of solver '" + st.solver + "', not 'fd'");
+  const auto& phi = st.array("phi");
+  const auto& phi_prev = st.array("phi_prev");
+  if (phi.size() != n_ || phi_prev.size() != n_ || st.scalar("points") != double(n_))
+    throw std::runtime_error("fd snapshot has " + std::to_string(phi.size()) +
+                             " points but the solver has " + std::to_string(n_) +
+                             " (set fd_points to match)");
+  if (st.scalar("alpha0") != cfg_.alpha0 || st.scalar("zmax_zinf") != cfg_.zmax_zinf)
+    throw std::runtime_error("fd snapshot was made with another alpha0 or fd_zmax grid");
+  for (double v : phi)
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw std::runtime_error("fd snapshot holds an invalid flux-to-mass ratio (corrupt file?)");
+  phi_ = phi;
+  phi_prev_ = phi_prev;
+  t_ = st.scalar("t_tilde");
+  dt_prev_ = st.scalar("dt_prev");
+  steps_ = long(st.scalar("steps"));
+  newton_total_ = long(st.scalar("newton_total"));
+  cfg_.eps = st.scalar("eps");
+  cfg_.dt_max = dt_max_ = st.scalar("dt_max");
+  compute_B(phi_, B_);
+}
+
+std::vector<std::string> FdSolver::update_parameters(const Params& p,
+                                                     const std::vector<std::string>& changed) {
+  std::vector<std::string> not_applied;
+  for (const auto& name : changed) {
+    if (name == "ion_c_prime") {
+      cfg_.eps = p.tilde_units().eps_tilde;
+    } else if (name == "fd_dt_max") {
+      cfg_.dt_max = dt_max_ = p.real("fd_dt_max");
+    } else {
+      not_applied.push_back(name);
+    }
+  }
+  return not_applied;
+}
+
 }  // namespace adl

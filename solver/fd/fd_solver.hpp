@@ -59,6 +59,11 @@ class FdSolver final : public Solver {
   double time() const override { return t_; }
   Profile profile() const override;
   Diagnostics diagnostics() const override;
+  SolverState snapshot() const override;
+  void restore(const SolverState& state) override;
+  // Mid-run: ion_c_prime (through eps~) and fd_dt_max; the rest acts on restart.
+  std::vector<std::string> update_parameters(const Params& params,
+                                             const std::vector<std::string>& changed) override;
 
   // Half-layer flux integral, int_0^inf B~ dz~ = int_0^1 Phi ds (discrete sum).
   double flux() const;

@@ -100,4 +100,100 @@ void H5Writer::provenance(const Params& params, const std::string& command_line,
   }
 }
 
+H5Reader::H5Reader(const std::string& path) : path_(path) {
+  H5::Exception::dontPrint();
+  try {
+    if (H5::H5File::isHdf5(path) <= 0) fail("not an HDF5 file");
+    file_ = H5::H5File(path, H5F_ACC_RDONLY);
+  } catch (const H5::Exception&) {
+    fail("cannot open");
+  }
+}
+
+void H5Reader::fail(const std::string& what) const {
+  throw std::runtime_error("HDF5 file '" + path_ + "': " + what);
+}
+
+bool H5Reader::exists(const std::string& p) const {
+  if (p == "/") return true;
+  std::string partial;
+  size_t pos = 0;
+  while (pos != std::string::npos) {  // each level must exist before asking for the next
+    pos = p.find('/', pos + 1);
+    partial = p.substr(0, pos);
+    if (H5Lexists(file_.getId(), partial.c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return true;
+}
+
+std::vector<double> H5Reader::dataset(const std::string& p) const {
+  if (!exists(p)) fail("missing dataset '" + p + "'");
+  try {
+    H5::DataSet ds = file_.openDataSet(p);
+    H5::DataSpace space = ds.getSpace();
+    if (space.getSimpleExtentNdims() != 1) fail("dataset '" + p + "' is not one-dimensional");
+    hsize_t n = 0;
+    space.getSimpleExtentDims(&n);
+    std::vector<double> v(n);
+    if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    return v;
+  } catch (const H5::Exception&) {
+    fail("cannot read dataset '" + p + "'");
+  }
+}
+
+bool H5Reader::has_attribute(const std::string& object, const std::string& name) const {
+  if (!exists(object)) return false;
+  return H5Aexists_by_name(file_.getId(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+double H5Reader::attribute_double(const std::string& object, const std::string& name) const {
+  if (!has_attribute(object, name)) fail("missing attribute '" + name + "' of '" + object + "'");
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::Attribute a = open_object(file_, object, g, d)->openAttribute(name);
+    if (a.getTypeClass() != H5T_FLOAT && a.getTypeClass() != H5T_INTEGER)
+      fail("attribute '" + name + "' of '" + object + "' is not a number");
+    double v = 0;
+    a.read(H5::PredType::NATIVE_DOUBLE, &v);
+    return v;
+  } catch (const H5::Exception&) {
+    fail("cannot read attribute '" + name + "' of '" + object + "'");
+  }
+}
+
+std::string H5Reader::attribute_string(const std::string& object, const std::string& name) const {
+  if (!has_attribute(object, name)) fail("missing attribute '" + name + "' of '" + object + "'");
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::Attribute a = open_object(file_, object, g, d)->openAttribute(name);
+    if (a.getTypeClass() != H5T_STRING) fail("attribute '" + name + "' of '" + object + "' is not text");
+    std::string v;
+    a.read(a.getStrType(), v);
+    return v;
+  } catch (const H5::Exception&) {
+    fail("cannot read attribute '" + name + "' of '" + object + "'");
+  }
+}
+
+std::vector<std::string> H5Reader::attribute_names(const std::string& object) const {
+  if (!exists(object)) fail("missing object '" + object + "'");
+  H5::Group g;
+  H5::DataSet d;
+  H5::H5Object* obj = open_object(file_, object, g, d);
+  std::vector<std::string> names;
+  for (int i = 0, n = obj->getNumAttrs(); i < n; ++i) names.push_back(obj->openAttribute(unsigned(i)).getName());
+  return names;
+}
+
+std::vector<std::string> H5Reader::children(const std::string& group) const {
+  if (!exists(group)) fail("missing group '" + group + "'");
+  H5::Group g = file_.openGroup(group);
+  std::vector<std::string> names;
+  for (hsize_t i = 0, n = g.getNumObjs(); i < n; ++i) names.push_back(g.getObjnameByIdx(i));
+  return names;
+}
+
 }  // namespace adl::io

@@ -34,4 +34,24 @@ class H5Writer {
   std::string path_;
 };
 
+// Reading back what H5Writer wrote; every failure is a std::runtime_error naming the file
+// and the object (a corrupt or foreign file gives a message, not a crash).
+class H5Reader {
+ public:
+  explicit H5Reader(const std::string& path);
+  bool exists(const std::string& object_path) const;
+  std::vector<double> dataset(const std::string& path) const;
+  double attribute_double(const std::string& object, const std::string& name) const;
+  std::string attribute_string(const std::string& object, const std::string& name) const;
+  bool has_attribute(const std::string& object, const std::string& name) const;
+  std::vector<std::string> attribute_names(const std::string& object) const;
+  std::vector<std::string> children(const std::string& group) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const;
+  mutable H5::H5File file_;
+  std::string path_;
+};
+
 }  // namespace adl::io

@@ -1,0 +1,32 @@
+#pragma once
+// Snapshots for exact restarts: /state/<array> datasets and /state scalar attributes
+// of a SolverState, the full parameter table (/parameters), provenance (version,
+// command line, scene) and the log of mid-run changes (/log, one attribute per entry).
+// Layout in docs/file-format.md.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/solver.hpp"
+
+namespace adl::io {
+
+struct LogEntry {
+  double t_tilde;
+  std::string text;
+};
+
+struct Snapshot {
+  SolverState state;
+  Params params;
+  std::string scene;
+  std::string command_line;
+  std::vector<LogEntry> log;
+};
+
+void write_snapshot(const std::string& path, const Snapshot& snap);
+// Throws std::runtime_error naming the file and what is wrong (missing group, bad value, ...).
+Snapshot read_snapshot(const std::string& path);
+
+}  // namespace adl::io
