@@ -1,6 +1,9 @@
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 file(GLOB ADL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(adlayer ${ADL_APP_SOURCES})
-target_link_libraries(adlayer PRIVATE adl_solver)
+# readline's pkg-config adds _XOPEN_SOURCE: keep it PRIVATE (toolchain.md).
+target_link_libraries(adlayer PRIVATE adl_solver PkgConfig::LUA PkgConfig::READLINE)
 if(TARGET adl_render)
   target_link_libraries(adlayer PRIVATE adl_render)
   target_compile_definitions(adlayer PRIVATE ADL_HAVE_RENDER=1)

@@ -1,0 +1,481 @@
+#include "app/lua_api.hpp"
+
+#include <lua.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/cli.hpp"
+#include "solver/io/csv.hpp"
+#include "solver/norms.hpp"
+
+namespace adl::app {
+
+namespace {
+// A Lua-side failure carried through C++ frames as an exception (never longjmp through them).
+struct ScriptError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+}  // namespace
+
+const std::vector<ApiFunction>& api_functions() {
+  static const std::vector<ApiFunction> f = {
+      {"get", "get(name)", "value of a parameter (number, boolean or choice string)"},
+      {"set", "set(name, value)",
+       "set a parameter (validated like --set); takes effect at the next step and is logged"},
+      {"params", "params()", "table of all parameters and their current values"},
+      {"changed", "changed()", "table of the parameters that differ from the defaults"},
+      {"solver", "solver(name)", "start the named solver ('fd', ...) at t~ = 0 with the current parameters"},
+      {"solvers", "solvers()", "list of the solver names this build knows"},
+      {"reference", "reference(name)", "run a reference solver beside the main one (shown on frames, used by error_norms())"},
+      {"time", "time()", "current time t~ of the main solver"},
+      {"time_yr", "time_yr()", "current time in years"},
+      {"advance", "advance(dt)", "advance by dt (t~, or a string with 'yr', e.g. '1e4yr')"},
+      {"advance_to", "advance_to(t)", "advance to time t (t~, or a string with 'yr')"},
+      {"advance_until", "advance_until(fn, t_max, check_every)",
+       "advance in steps of check_every until fn() returns true or t_max is reached; returns whether fn() held"},
+      {"every", "every(interval, fn)", "call fn() every interval of t~ while advancing; returns an id"},
+      {"cancel", "cancel(id)", "remove a callback registered by every()"},
+      {"profile", "profile()", "table {t, z, sigma, rho, B, vd, v} of the main solver, tilde units"},
+      {"diagnostics", "diagnostics()", "table {steps, dt, limiter, ...} of the main solver"},
+      {"error_norms", "error_norms(field [, z_max])",
+       "L1/L2/Linf norms of field ('B', 'rho', 'vd') of the main solver against the first reference"},
+      {"write_profile", "write_profile([path])", "write the main solver's profile as CSV (default <solver>_t<T>.csv)"},
+      {"snapshot", "snapshot(path)", "write an HDF5 snapshot for an exact restart"},
+      {"restore", "restore(path)", "continue from an HDF5 snapshot (solver, parameters, log)"},
+      {"log", "log(text)", "add a line to the run's log (shown on frames, kept in snapshots)"},
+      {"history", "history()", "the log as a list of strings"},
+      {"console", "console()", "hand over to the interactive console when the scene ends"},
+      {"help", "help()", "list these functions"},
+  };
+  return f;
+}
+
+struct LuaSession::Access {
+  static LuaSession& self(lua_State* L) {
+    return *static_cast<LuaSession*>(lua_touserdata(L, lua_upvalueindex(1)));
+  }
+  static std::string string_arg(lua_State* L, int i, const char* fn, const char* what) {
+    if (lua_type(L, i) != LUA_TSTRING)
+      throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) + " (" + what +
+                        ") must be a string");
+    return lua_tostring(L, i);
+  }
+  static double time_arg(lua_State* L, int i, const char* fn, const Params& p) {
+    if (lua_type(L, i) == LUA_TNUMBER) return lua_tonumber(L, i);
+    if (lua_type(L, i) == LUA_TSTRING) {
+      try {
+        return parse_time(lua_tostring(L, i), p.tilde_units());
+      } catch (const std::exception& e) {
+        throw ScriptError(std::string(fn) + ": " + e.what());
+      }
+    }
+    throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) +
+                      " must be a time (t~ number or a string such as '5.65e4yr')");
+  }
+  static void push_value(lua_State* L, const Params& p, const ParamSpec& spec) {
+    switch (spec.kind) {
+      case ParamKind::Boolean: lua_pushboolean(L, p.boolean(spec.name)); break;
+      case ParamKind::Choice: lua_pushstring(L, p.choice(spec.name).c_str()); break;
+      case ParamKind::Integer: lua_pushinteger(L, p.integer(spec.name)); break;
+      default: lua_pushnumber(L, p.real(spec.name));
+    }
+  }
+  static void push_array(lua_State* L, const std::vector<double>& v) {
+    lua_createtable(L, int(v.size()), 0);
+    for (size_t i = 0; i < v.size(); ++i) {
+      lua_pushnumber(L, v[i]);
+      lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+  }
+  // Calls a Lua function kept in the registry; a Lua error becomes a ScriptError.
+  static bool call_ref(lua_State* L, int ref, int nresults) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
+    if (lua_pcall(L, 0, nresults, 0) != LUA_OK) {
+      std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in callback";
+      lua_pop(L, 1);
+      throw ScriptError(msg);
+    }
+    return true;
+  }
+
+  // Runs body; a C++ exception becomes a Lua error raised after every C++ object is gone.
+  template <class Body>
+  static int guarded(lua_State* L, Body&& body) {
+    {
+      try {
+        return body();
+      } catch (const std::exception& e) {
+        lua_pushstring(L, e.what());
+      }
+    }
+    return lua_error(L);
+  }
+
+  static int get(lua_State* L) {
+    return guarded(L, [&] {
+      const std::string name = string_arg(L, 1, "get", "parameter name");
+      const ParamSpec* spec = find_param(name);
+      if (!spec) self(L).run().params().real(name);  // throws the unknown-name message
+      push_value(L, self(L).run().params(), *spec);
+      return 1;
+    });
+  }
+  static int set(lua_State* L) {
+    return guarded(L, [&] {
+      LuaSession& s = self(L);
+      const std::string name = string_arg(L, 1, "set", "parameter name");
+      std::string value;
+      switch (lua_type(L, 2)) {
+        case LUA_TNUMBER: {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.17g", lua_tonumber(L, 2));
+          value = buf;
+          break;
+        }
+        case LUA_TBOOLEAN: value = lua_toboolean(L, 2) ? "true" : "false"; break;
+        case LUA_TSTRING: value = lua_tostring(L, 2); break;
+        default: throw ScriptError("set: value for '" + name + "' must be a number, boolean or string");
+      }
+      for (const auto& locked : s.locked_)
+        if (locked == name) {
+          s.run().note("kept --set " + name + " from the command line (scene asked for " + value + ")");
+          return 0;
+        }
+      s.run().set(name, value);
+      return 0;
+    });
+  }
+  static int params(lua_State* L) {
+    return guarded(L, [&] {
+      lua_newtable(L);
+      for (const auto& spec : param_table()) {
+        push_value(L, self(L).run().params(), spec);
+        lua_setfield(L, -2, spec.name.c_str());
+      }
+      return 1;
+    });
+  }
+  static int changed(lua_State* L) {
+    return guarded(L, [&] {
+      lua_newtable(L);
+      for (const auto& [name, value] : self(L).run().params().changed()) {
+        lua_pushstring(L, value.c_str());
+        lua_setfield(L, -2, name.c_str());
+      }
+      return 1;
+    });
+  }
+  static int solver(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).run().use_solver(string_arg(L, 1, "solver", "solver name"));
+      return 0;
+    });
+  }
+  static int solvers(lua_State* L) {
+    return guarded(L, [&] {
+      lua_newtable(L);
+      int i = 1;
+      for (const auto& n : solver_names()) {
+        lua_pushstring(L, n.c_str());
+        lua_rawseti(L, -2, i++);
+      }
+      return 1;
+    });
+  }
+  static int reference(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).run().add_reference(string_arg(L, 1, "reference", "solver name"));
+      return 0;
+    });
+  }
+  static int time(lua_State* L) {
+    return guarded(L, [&] {
+      lua_pushnumber(L, self(L).run().time());
+      return 1;
+    });
+  }
+  static int time_yr(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      lua_pushnumber(L, r.time() * r.params().tilde_units().time / si::yr);
+      return 1;
+    });
+  }
+  static int advance(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      const double dt = time_arg(L, 1, "advance", r.params());
+      if (dt < 0) throw ScriptError("advance: dt must be >= 0");
+      r.advance_to(r.time() + dt);
+      return 0;
+    });
+  }
+  static int advance_to(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      r.advance_to(time_arg(L, 1, "advance_to", r.params()));
+      return 0;
+    });
+  }
+  static int advance_until(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      if (lua_type(L, 1) != LUA_TFUNCTION) throw ScriptError("advance_until: argument 1 must be a function");
+      const double t_max = time_arg(L, 2, "advance_until", r.params());
+      const double check = time_arg(L, 3, "advance_until", r.params());
+      if (!(check > 0)) throw ScriptError("advance_until: check_every must be > 0");
+      lua_pushvalue(L, 1);
+      const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
+      bool held = false;
+      try {
+        while (true) {
+          call_ref(L, ref, 1);
+          held = lua_toboolean(L, -1);
+          lua_pop(L, 1);
+          if (held || r.time() >= t_max) break;
+          r.advance_to(std::min(t_max, r.time() + check));
+        }
+      } catch (...) {
+        luaL_unref(L, LUA_REGISTRYINDEX, ref);
+        throw;
+      }
+      luaL_unref(L, LUA_REGISTRYINDEX, ref);
+      lua_pushboolean(L, held);
+      return 1;
+    });
+  }
+  static int every(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      const double interval = time_arg(L, 1, "every", r.params());
+      if (lua_type(L, 2) != LUA_TFUNCTION) throw ScriptError("every: argument 2 must be a function");
+      lua_pushvalue(L, 2);
+      const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
+      const int id = r.every(interval, [L, ref] { call_ref(L, ref, 0); });
+      lua_pushinteger(L, id);
+      return 1;
+    });
+  }
+  static int cancel(lua_State* L) {
+    return guarded(L, [&] {
+      if (lua_type(L, 1) != LUA_TNUMBER) throw ScriptError("cancel: argument 1 must be an id from every()");
+      self(L).run().cancel(int(lua_tointeger(L, 1)));
+      return 0;
+    });
+  }
+  static int profile(lua_State* L) {
+    return guarded(L, [&] {
+      const Profile p = self(L).run().solver().profile();
+      lua_newtable(L);
+      lua_pushnumber(L, p.t_tilde);
+      lua_setfield(L, -2, "t");
+      const std::pair<const char*, const std::vector<double>*> fields[] = {
+          {"z", &p.z}, {"sigma", &p.sigma}, {"rho", &p.rho}, {"B", &p.B}, {"vd", &p.vd}, {"v", &p.v}};
+      for (const auto& [name, data] : fields) {
+        push_array(L, *data);
+        lua_setfield(L, -2, name);
+      }
+      return 1;
+    });
+  }
+  static int diagnostics(lua_State* L) {
+    return guarded(L, [&] {
+      const Diagnostics d = self(L).run().solver().diagnostics();
+      lua_newtable(L);
+      lua_pushinteger(L, d.steps);
+      lua_setfield(L, -2, "steps");
+      lua_pushnumber(L, d.dt);
+      lua_setfield(L, -2, "dt");
+      lua_pushstring(L, d.limiter.c_str());
+      lua_setfield(L, -2, "limiter");
+      for (const auto& [k, v] : d.values) {
+        lua_pushnumber(L, v);
+        lua_setfield(L, -2, k.c_str());
+      }
+      return 1;
+    });
+  }
+  static int error_norms(lua_State* L) {
+    return guarded(L, [&] {
+      Run& r = self(L).run();
+      const std::string field = string_arg(L, 1, "error_norms", "field name");
+      NormWindow w;
+      if (lua_type(L, 2) == LUA_TNUMBER) w.z_max = lua_tonumber(L, 2);
+      const auto refs = r.references();
+      if (refs.empty()) throw ScriptError("error_norms: no reference solver; call reference(\"fd\") first");
+      const Profile a = r.solver().profile(), b = refs.front()->profile();
+      const std::vector<double> Profile::*member = nullptr;
+      if (field == "B") member = &Profile::B;
+      else if (field == "rho") member = &Profile::rho;
+      else if (field == "vd") member = &Profile::vd, w.parity = Parity::Antisymmetric;
+      else throw ScriptError("error_norms: field '" + field + "' unknown; allowed are 'B', 'rho', 'vd'");
+      const ErrorNorms n = adl::error_norms(a.z, a.*member, b.z, b.*member, w);
+      lua_newtable(L);
+      const std::pair<const char*, double> out[] = {
+          {"L1", n.L1}, {"L2", n.L2}, {"Linf", n.Linf}, {"L1_rel", n.L1_rel}, {"L2_rel", n.L2_rel}};
+      for (const auto& [k, v] : out) {
+        lua_pushnumber(L, v);
+        lua_setfield(L, -2, k);
+      }
+      return 1;
+    });
+  }
+  static int write_profile(lua_State* L) {
+    return guarded(L, [&] {
+      LuaSession& s = self(L);
+      Solver& sv = s.run().solver();
+      std::string name = lua_type(L, 1) == LUA_TSTRING
+                             ? lua_tostring(L, 1)
+                             : sv.name() + "_t" + io::time_label(sv.time()) + ".csv";
+      const std::string path = s.output_path(name);
+      io::write_profile_csv(path, sv.profile(), s.run().params().tilde_units());
+      lua_pushstring(L, path.c_str());
+      return 1;
+    });
+  }
+  static int snapshot(lua_State* L) {
+    return guarded(L, [&] {
+      LuaSession& s = self(L);
+      const std::string path = s.output_path(string_arg(L, 1, "snapshot", "file name"));
+      s.run().save_snapshot(path);
+      s.run().note("snapshot " + path);
+      lua_pushstring(L, path.c_str());
+      return 1;
+    });
+  }
+  static int restore(lua_State* L) {
+    return guarded(L, [&] {
+      LuaSession& s = self(L);
+      std::string path = string_arg(L, 1, "restore", "file name");
+      if (!std::filesystem::exists(path)) path = s.output_path(path);
+      s.run().load_snapshot(path);
+      return 0;
+    });
+  }
+  static int log(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).run().note(string_arg(L, 1, "log", "text"));
+      return 0;
+    });
+  }
+  static int history(lua_State* L) {
+    return guarded(L, [&] {
+      lua_newtable(L);
+      int i = 1;
+      for (const auto& e : self(L).run().log()) {
+        char t[48];
+        std::snprintf(t, sizeof t, "t~=%.6g: ", e.t_tilde);
+        lua_pushstring(L, (t + e.text).c_str());
+        lua_rawseti(L, -2, i++);
+      }
+      return 1;
+    });
+  }
+  static int console(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).console_requested_ = true;
+      return 0;
+    });
+  }
+  static int help(lua_State* L) {
+    return guarded(L, [&] {
+      for (const auto& f : api_functions()) std::printf("  %-40s %s\n", f.signature, f.doc);
+      std::printf("  parameters: params() or 'adlayer params'\n");
+      return 0;
+    });
+  }
+};
+
+LuaSession::LuaSession(Run& run, std::string out_dir)
+    : run_(run), out_dir_(std::move(out_dir)), L_(luaL_newstate()) {
+  if (!L_) throw std::runtime_error("cannot create a Lua state (out of memory)");
+  luaL_openlibs(L_);
+  const std::pair<const char*, lua_CFunction> fns[] = {
+      {"get", Access::get},           {"set", Access::set},
+      {"params", Access::params},     {"changed", Access::changed},
+      {"solver", Access::solver},     {"solvers", Access::solvers},
+      {"reference", Access::reference}, {"time", Access::time},
+      {"time_yr", Access::time_yr},   {"advance", Access::advance},
+      {"advance_to", Access::advance_to}, {"advance_until", Access::advance_until},
+      {"every", Access::every},       {"cancel", Access::cancel},
+      {"profile", Access::profile},   {"diagnostics", Access::diagnostics},
+      {"error_norms", Access::error_norms}, {"write_profile", Access::write_profile},
+      {"snapshot", Access::snapshot}, {"restore", Access::restore},
+      {"log", Access::log},           {"history", Access::history},
+      {"console", Access::console},   {"help", Access::help},
+  };
+  for (const auto& [name, fn] : fns) {
+    lua_pushlightuserdata(L_, this);
+    lua_pushcclosure(L_, fn, 1);
+    lua_setglobal(L_, name);
+  }
+}
+
+LuaSession::~LuaSession() { lua_close(L_); }
+
+std::string LuaSession::output_path(const std::string& name) const {
+  if (out_dir_.empty() || std::filesystem::path(name).is_absolute()) return name;
+  return (std::filesystem::path(out_dir_) / name).string();
+}
+
+namespace {
+int traceback(lua_State* L) {
+  const char* msg = lua_tostring(L, 1);
+  luaL_traceback(L, L, msg ? msg : "error", 1);
+  return 1;
+}
+bool finish(lua_State* L, int status, std::string* error, int base) {
+  if (status == LUA_OK) return true;
+  if (error) *error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "unknown Lua error";
+  lua_settop(L, base);
+  return false;
+}
+}  // namespace
+
+bool LuaSession::run_file(const std::string& path, std::string* error) {
+  const int base = lua_gettop(L_);
+  lua_pushcfunction(L_, traceback);
+  int status = luaL_loadfile(L_, path.c_str());
+  if (status == LUA_OK) status = lua_pcall(L_, 0, 0, base + 1);
+  const bool ok = finish(L_, status, error, base);
+  lua_settop(L_, base);
+  return ok;
+}
+
+bool LuaSession::run_string(const std::string& code, const std::string& chunk_name,
+                            std::string* error, bool print_results) {
+  const int base = lua_gettop(L_);
+  lua_pushcfunction(L_, traceback);
+  int status = LUA_ERRSYNTAX;
+  if (print_results) {  // console: try it as an expression first, like the lua REPL
+    const std::string expr = "return " + code;
+    status = luaL_loadbuffer(L_, expr.data(), expr.size(), chunk_name.c_str());
+    if (status != LUA_OK) lua_pop(L_, 1);
+  }
+  if (status != LUA_OK) status = luaL_loadbuffer(L_, code.data(), code.size(), chunk_name.c_str());
+  if (status == LUA_OK) status = lua_pcall(L_, 0, LUA_MULTRET, base + 1);
+  if (status == LUA_OK && print_results) {
+    for (int i = base + 2; i <= lua_gettop(L_); ++i) {
+      std::printf("%s%s", i > base + 2 ? "\t" : "", luaL_tolstring(L_, i, nullptr));
+      lua_pop(L_, 1);
+    }
+    if (lua_gettop(L_) > base + 1) std::printf("\n");
+  }
+  const bool ok = finish(L_, status, error, base);
+  lua_settop(L_, base);
+  return ok;
+}
+
+std::vector<std::string> LuaSession::completions(const std::string& prefix) const {
+  std::vector<std::string> out;
+  for (const auto& f : api_functions())
+    if (std::string(f.name).rfind(prefix, 0) == 0) out.push_back(f.name);
+  for (const auto& p : param_table())
+    if (p.name.rfind(prefix, 0) == 0) out.push_back(p.name);
+  return out;
+}
+
+}  // namespace adl::app

@@ -1,0 +1,55 @@
+#pragma once
+// The Lua 5.4 scripting API of adlayer (docs/scripting.md): scenes are Lua scripts,
+// the console evaluates the same calls line by line.
+#include <string>
+#include <vector>
+
+#include "app/run.hpp"
+
+struct lua_State;
+
+namespace adl::app {
+
+struct ApiFunction {
+  const char* name;
+  const char* signature;
+  const char* doc;
+};
+// Every function of the API with its one-line documentation (help(), docs, completion).
+const std::vector<ApiFunction>& api_functions();
+
+class LuaSession {
+ public:
+  // out_dir: where relative output paths of the script go ("" = current folder).
+  LuaSession(Run& run, std::string out_dir);
+  ~LuaSession();
+  LuaSession(const LuaSession&) = delete;
+  LuaSession& operator=(const LuaSession&) = delete;
+
+  // Each returns false and sets *error ("file:line: message") on a script error.
+  bool run_file(const std::string& path, std::string* error);
+  bool run_string(const std::string& code, const std::string& chunk_name, std::string* error,
+                  bool print_results = false);
+
+  bool console_requested() const { return console_requested_; }
+  void clear_console_request() { console_requested_ = false; }
+  // Names that complete `prefix`: API functions and parameter names.
+  std::vector<std::string> completions(const std::string& prefix) const;
+  // Command-line --set names: a scene's set() of these is skipped (the command line wins).
+  void lock_parameter(const std::string& name) { locked_.push_back(name); }
+
+  Run& run() { return run_; }
+  std::string output_path(const std::string& name) const;
+
+  // Implementation detail of the C closures.
+  struct Access;
+
+ private:
+  Run& run_;
+  std::string out_dir_;
+  lua_State* L_;
+  bool console_requested_ = false;
+  std::vector<std::string> locked_;
+};
+
+}  // namespace adl::app

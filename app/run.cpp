@@ -1,0 +1,143 @@
+#include "app/run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/fd/fd_solver.hpp"
+
+namespace adl::app {
+
+std::vector<std::string> solver_names() { return {"fd"}; }
+
+std::unique_ptr<Solver> make_solver(const std::string& name, const Params& params) {
+  if (name == "fd") return std::make_unique<FdSolver>(FdConfig::from(params));
+  std::string known;
+  for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::runtime_error("unknown solver '" + name + "'; known solvers: " + known);
+}
+
+Run::Run(Params params, std::string scene) : params_(std::move(params)), scene_(std::move(scene)) {}
+
+Solver& Run::solver() {
+  if (!solver_) throw std::runtime_error("no solver chosen yet: call solver(\"fd\") first");
+  return *solver_;
+}
+const Solver& Run::solver() const {
+  if (!solver_) throw std::runtime_error("no solver chosen yet: call solver(\"fd\") first");
+  return *solver_;
+}
+
+double Run::time() const { return solver_ ? solver_->time() : 0.0; }
+
+void Run::set(const std::string& name, const std::string& value) {
+  params_.set(name, value);  // throws ParamError, nothing changed
+  if (std::find(pending_.begin(), pending_.end(), name) == pending_.end()) pending_.push_back(name);
+  const ParamSpec* spec = find_param(name);
+  log_.push_back({time(), "set " + name + " = " + value + (spec->unit != "1" ? " " + spec->unit : "")});
+}
+
+void Run::set(const std::string& name, double value) {
+  const ParamSpec* spec = find_param(name);
+  if (!spec) params_.set(name, value);  // throws the unknown-name message
+  set(name, format_param_value(*spec, value));
+}
+
+void Run::use_solver(const std::string& name) {
+  solver_ = make_solver(name, params_);
+  for (auto& r : references_) r = make_solver(r->name(), params_);
+  pending_.clear();
+  for (auto& c : callbacks_) c.next = c.interval;
+  log_.push_back({0.0, "solver " + name + " started"});
+}
+
+void Run::add_reference(const std::string& name) {
+  references_.push_back(make_solver(name, params_));
+  if (solver_) references_.back()->advance_to(solver_->time());
+  log_.push_back({time(), "reference " + name + " shown"});
+}
+
+std::vector<Solver*> Run::references() {
+  std::vector<Solver*> out;
+  for (auto& r : references_) out.push_back(r.get());
+  return out;
+}
+
+void Run::apply_pending() {
+  if (pending_.empty() || !solver_) return;
+  const std::vector<std::string> later = solver_->update_parameters(params_, pending_);
+  for (auto& r : references_) r->update_parameters(params_, pending_);
+  for (const auto& name : later)
+    log_.push_back({time(), name + " cannot change mid-run in solver " + solver_->name() +
+                                "; it acts when the solver is restarted"});
+  pending_.clear();
+}
+
+void Run::advance_to(double t) {
+  Solver& s = solver();
+  if (t < s.time()) throw std::runtime_error("cannot advance backwards to t~ = " + std::to_string(t));
+  apply_pending();
+  const auto reached = [&](double when) { return s.time() >= when - 1e-12 * std::max(1.0, when); };
+  while (true) {
+    double stop = t;
+    for (const auto& c : callbacks_) stop = std::min(stop, c.next);
+    if (stop > s.time()) {
+      s.advance_to(stop);
+      for (auto& r : references_) r->advance_to(stop);
+    }
+    std::vector<int> due;  // ids: a callback may add or cancel callbacks
+    for (const auto& c : callbacks_)
+      if (reached(c.next)) due.push_back(c.id);
+    for (int id : due) {
+      auto it = std::find_if(callbacks_.begin(), callbacks_.end(),
+                             [&](const Callback& c) { return c.id == id; });
+      if (it == callbacks_.end()) continue;
+      it->next += it->interval;
+      const auto fn = it->fn;
+      fn();
+      apply_pending();
+    }
+    if (reached(t)) break;
+  }
+}
+
+int Run::every(double interval, std::function<void()> fn) {
+  if (!(interval > 0.0) || !std::isfinite(interval))
+    throw std::runtime_error("every: the interval must be a positive time, got " +
+                             std::to_string(interval));
+  const double now = time();
+  const double next = (std::floor(now / interval + 1e-9) + 1.0) * interval;
+  callbacks_.push_back({next_id_, interval, next, std::move(fn)});
+  return next_id_++;
+}
+
+void Run::cancel(int id) {
+  callbacks_.erase(std::remove_if(callbacks_.begin(), callbacks_.end(),
+                                  [&](const Callback& c) { return c.id == id; }),
+                   callbacks_.end());
+}
+
+void Run::note(const std::string& text) { log_.push_back({time(), text}); }
+
+void Run::save_snapshot(const std::string& path) const {
+  io::write_snapshot(path, io::Snapshot{solver().snapshot(), params_, scene_, command_line, log_});
+}
+
+void Run::load_snapshot(const std::string& path) {
+  io::Snapshot snap = io::read_snapshot(path);
+  auto s = make_solver(snap.state.solver, snap.params);
+  s->restore(snap.state);
+  params_ = snap.params;
+  solver_ = std::move(s);
+  for (auto& r : references_) {
+    r = make_solver(r->name(), params_);
+    r->advance_to(solver_->time());
+  }
+  log_ = snap.log;
+  pending_.clear();
+  for (auto& c : callbacks_)
+    c.next = (std::floor(solver_->time() / c.interval + 1e-9) + 1.0) * c.interval;
+  log_.push_back({solver_->time(), "restored from " + path});
+}
+
+}  // namespace adl::app

@@ -1,0 +1,69 @@
+#pragma once
+// A Run owns what a session works on: the parameters, the active solver, the
+// reference solvers drawn beside it, the callbacks, and the log of mid-run
+// changes. The Lua API (app/lua_api.cpp), `adlayer run` and the console drive it.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/io/snapshot_h5.hpp"
+#include "solver/params.hpp"
+#include "solver/solver.hpp"
+
+namespace adl::app {
+
+// The solvers the program knows, by name ("fd", and those built in: see solver_names()).
+std::vector<std::string> solver_names();
+std::unique_ptr<Solver> make_solver(const std::string& name, const Params& params);
+
+class Run {
+ public:
+  explicit Run(Params params = Params(), std::string scene = "");
+
+  const Params& params() const { return params_; }
+  // Validated; takes effect at the next step; logged with the time it takes effect.
+  void set(const std::string& name, const std::string& value);
+  void set(const std::string& name, double value);
+
+  // Starts the named solver at t~ = 0 from the current parameters.
+  void use_solver(const std::string& name);
+  bool has_solver() const { return bool(solver_); }
+  Solver& solver();
+  const Solver& solver() const;
+  // Reference solutions run alongside (same parameters, started with the main solver).
+  void add_reference(const std::string& name);
+  std::vector<Solver*> references();
+
+  double time() const;  // t~ (0 before a solver is chosen)
+  void advance_to(double t_tilde);
+  // Calls fn every `interval` of t~ during advance_to (first call at the next multiple).
+  int every(double interval, std::function<void()> fn);
+  void cancel(int id);
+
+  void note(const std::string& text);  // a log line with the current time
+  const std::vector<io::LogEntry>& log() const { return log_; }
+  const std::string& scene() const { return scene_; }
+  std::string command_line;
+
+  void save_snapshot(const std::string& path) const;
+  void load_snapshot(const std::string& path);  // replaces solver, parameters and log
+
+ private:
+  void apply_pending();
+  struct Callback {
+    int id;
+    double interval, next;
+    std::function<void()> fn;
+  };
+  Params params_;
+  std::string scene_;
+  std::unique_ptr<Solver> solver_;
+  std::vector<std::unique_ptr<Solver>> references_;
+  std::vector<std::string> pending_;  // parameter names changed since the last step
+  std::vector<Callback> callbacks_;
+  int next_id_ = 1;
+  std::vector<io::LogEntry> log_;
+};
+
+}  // namespace adl::app

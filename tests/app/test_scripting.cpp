@@ -1,0 +1,113 @@
+// Lua scenes and the console: parameters, callbacks, snapshots, errors.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "solver/io/csv.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args, const std::string& stdin_text = "") {
+  const fs::path input = fs::temp_directory_path() / "adlayer_test_stdin.txt";
+  std::ofstream(input) << stdin_text;
+  const std::string cmd = std::string(ADL_BINARY) + " " + args + " < " + input.string() + " 2>&1";
+  Result r{0, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scene(const std::string& name, const std::string& code) {
+  const fs::path p = fs::temp_directory_path() / ("adlayer_scene_" + name + ".lua");
+  std::ofstream(p) << code;
+  return p;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("adlayer_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(Scripting, ShippedFig2SceneWritesItsProfiles) {
+  const fs::path out = fresh_dir("fig2_scene");
+  const Result r = run(std::string("run ") + ADL_SOURCE_DIR + "/scenes/fig2.lua --set fd_points=300 --out " +
+                       out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* t : {"0", "3", "5", "10", "20"})
+    EXPECT_TRUE(fs::exists(out / ("fd_t" + std::string(t) + ".csv"))) << t << "\n" << r.output;
+}
+
+TEST(Scripting, ScriptErrorExitsNonZeroNamingFileAndLine) {
+  const fs::path s = scene("bad", "solver('fd')\nadvance(0.1)\nset('alpha0', -3)\n");
+  const Result r = run("run " + s.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(s.filename().string() + ":3:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[0, 100]"), std::string::npos) << r.output;
+}
+
+TEST(Scripting, CommandLineSetWinsOverTheScene) {
+  const fs::path s = scene("lock", "set('alpha0', 2)\nprint('alpha0=' .. get('alpha0'))\n");
+  const Result r = run("run " + s.string() + " --set alpha0=4");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("alpha0=4"), std::string::npos) << r.output;
+}
+
+TEST(Scripting, CallbacksFireAtEveryInterval) {
+  const fs::path s = scene("every",
+                           "set('fd_points', 200)\nsolver('fd')\nn = 0\n"
+                           "every(0.25, function() n = n + 1 end)\nadvance_to(2)\n"
+                           "print('calls=' .. n .. ' t=' .. time())\n");
+  const Result r = run("run " + s.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("calls=8 t=2"), std::string::npos) << r.output;
+}
+
+TEST(Scripting, MidRunChangeIsLoggedWithItsTime) {
+  const fs::path s = scene("midrun",
+                           "set('fd_points', 200)\nsolver('fd')\nadvance_to(1)\n"
+                           "set('ion_c_prime', 0)\nadvance_to(2)\nfor _, l in ipairs(history()) do print(l) end\n");
+  const Result r = run("run " + s.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("t~=1: set ion_c_prime = 0"), std::string::npos) << r.output;
+}
+
+TEST(Scripting, SnapshotAndRestoreContinueExactly) {
+  const fs::path out = fresh_dir("snap_scene");
+  const fs::path s = scene("snap",
+                           "set('fd_points', 300)\nsolver('fd')\nadvance_to(1)\nsnapshot('s.h5')\n"
+                           "advance_to(2)\nwrite_profile('straight.csv')\n"
+                           "restore('s.h5')\nassert(time() == 1)\nadvance_to(2)\n"
+                           "write_profile('restored.csv')\n");
+  const Result r = run("run " + s.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto a = adl::io::read_table_csv((out / "straight.csv").string());
+  const auto b = adl::io::read_table_csv((out / "restored.csv").string());
+  EXPECT_EQ(adl::io::column(a, "B_tilde"), adl::io::column(b, "B_tilde"));
+}
+
+TEST(Scripting, ConsoleKeepsRunningAfterErrors) {
+  const Result r = run("console", "solver('fd')\nset('nonsense', 1)\nundefined_fn()\nadvance(0.5)\nprint('t=' .. time())\n");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("unknown parameter 'nonsense'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("t=0.5"), std::string::npos) << r.output;
+}
+
+TEST(Scripting, MissingSceneFileIsAClearError) {
+  const Result r = run("run /nonexistent/scene.lua");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("'/nonexistent/scene.lua' does not exist"), std::string::npos) << r.output;
+}
