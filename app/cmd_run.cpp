@@ -20,6 +20,7 @@ using namespace adl::app;
 struct SceneOptions {
   std::string scene;
   std::string out_dir;
+  std::string restart;
   std::vector<std::string> sets;
 };
 
@@ -33,6 +34,7 @@ SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scen
     };
     if (a == "--set") o.sets.push_back(value());
     else if (a == "--out") o.out_dir = value();
+    else if (a == "--restart") o.restart = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
     else if (o.scene.empty()) o.scene = a;
     else throw UsageError("only one scene file may be given, got '" + o.scene + "' and '" + a + "'");
@@ -107,6 +109,8 @@ int run_scene(const std::vector<std::string>& args, const std::string& command_l
   if (!o.out_dir.empty()) prepare_out_dir(o.out_dir);
   Run run(Params(), o.scene);
   run.command_line = command_line;
+  run.out_dir = o.out_dir;
+  if (!o.restart.empty()) run.restart_from(o.restart);
   LuaSession lua(run, o.out_dir);
   apply_sets(o, run, lua);
   std::string error;
@@ -123,6 +127,8 @@ int run_console(const std::vector<std::string>& args, const std::string& command
   if (!o.out_dir.empty()) prepare_out_dir(o.out_dir);
   Run run(Params(), o.scene);
   run.command_line = command_line;
+  run.out_dir = o.out_dir;
+  if (!o.restart.empty()) run.restart_from(o.restart);
   LuaSession lua(run, o.out_dir);
   apply_sets(o, run, lua);
   if (!o.scene.empty()) {
@@ -134,8 +140,8 @@ int run_console(const std::vector<std::string>& args, const std::string& command
 }
 }  // namespace
 
-ADL_COMMAND("run", "SCENE.lua [--set NAME=VALUE]... [--out DIR]",
+ADL_COMMAND("run", "SCENE.lua [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5]",
             "run a Lua scene headlessly (docs/scripting.md); exits non-zero on a script error",
             run_scene);
-ADL_COMMAND("console", "[SCENE.lua] [--set NAME=VALUE]... [--out DIR]",
+ADL_COMMAND("console", "[SCENE.lua] [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5]",
             "interactive Lua console (readline), optionally after running a scene", run_console);

@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   for (const auto& c : adl::app::command_registry()) {
     if (c.name != name) continue;
+    if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+      std::printf("usage: adlayer %s %s\n  %s\n", name.c_str(), c.usage.c_str(), c.summary.c_str());
+      std::printf("  parameters for --set: 'adlayer params'; docs: README.md, docs/\n");
+      return 0;
+    }
     try {
       return c.run(args, command_line);
     } catch (const adl::app::UsageError& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "solver/fd/fd_solver.hpp"
@@ -31,7 +32,11 @@ const Solver& Run::solver() const {
 double Run::time() const { return solver_ ? solver_->time() : 0.0; }
 
 void Run::set(const std::string& name, const std::string& value) {
+  const Params before = params_;
   params_.set(name, value);  // throws ParamError, nothing changed
+  const auto& table = param_table();
+  for (size_t i = 0; i < table.size(); ++i)
+    if (table[i].name == name && before.value_at(i) == params_.value_at(i)) return;  // no change
   if (std::find(pending_.begin(), pending_.end(), name) == pending_.end()) pending_.push_back(name);
   const ParamSpec* spec = find_param(name);
   log_.push_back({time(), "set " + name + " = " + value + (spec->unit != "1" ? " " + spec->unit : "")});
@@ -44,6 +49,12 @@ void Run::set(const std::string& name, double value) {
 }
 
 void Run::use_solver(const std::string& name) {
+  if (restarted_ && solver_ && solver_->name() == name) {
+    restarted_ = false;
+    log_.push_back({time(), "solver " + name + " continues from the restart"});
+    return;
+  }
+  restarted_ = false;
   solver_ = make_solver(name, params_);
   for (auto& r : references_) r = make_solver(r->name(), params_);
   pending_.clear();
@@ -75,7 +86,12 @@ void Run::apply_pending() {
 
 void Run::advance_to(double t) {
   Solver& s = solver();
-  if (t < s.time()) throw std::runtime_error("cannot advance backwards to t~ = " + std::to_string(t));
+  if (t < s.time()) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "advance_to(%g) skipped: already at t~ = %g", t, s.time());
+    log_.push_back({s.time(), buf});
+    return;
+  }
   apply_pending();
   const auto reached = [&](double when) { return s.time() >= when - 1e-12 * std::max(1.0, when); };
   while (true) {
@@ -84,6 +100,7 @@ void Run::advance_to(double t) {
     if (stop > s.time()) {
       s.advance_to(stop);
       for (auto& r : references_) r->advance_to(stop);
+      check_finite();
     }
     std::vector<int> due;  // ids: a callback may add or cancel callbacks
     for (const auto& c : callbacks_)
@@ -115,6 +132,32 @@ void Run::cancel(int id) {
   callbacks_.erase(std::remove_if(callbacks_.begin(), callbacks_.end(),
                                   [&](const Callback& c) { return c.id == id; }),
                    callbacks_.end());
+}
+
+void Run::check_finite() {
+  const Profile p = solver_->profile();
+  const std::pair<const char*, const std::vector<double>*> fields[] = {
+      {"z", &p.z}, {"rho", &p.rho}, {"B", &p.B}, {"v_d", &p.vd}, {"v", &p.v}};
+  for (const auto& [name, data] : fields)
+    for (size_t i = 0; i < data->size(); ++i) {
+      if (std::isfinite((*data)[i])) continue;
+      const std::string path = (out_dir.empty() ? std::string(".") : out_dir) + "/adlayer_failure.h5";
+      std::string saved = "a last snapshot is in " + path;
+      try {
+        save_snapshot(path);
+      } catch (const std::exception& e) {
+        saved = std::string("no last snapshot could be written: ") + e.what();
+      }
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s = %g at point %zu (z~ = %g) of solver %s at t~ = %g", name,
+                    (*data)[i], i, p.z[i], solver_->name().c_str(), solver_->time());
+      throw std::runtime_error(std::string("non-finite state: ") + buf + "; " + saved);
+    }
+}
+
+void Run::restart_from(const std::string& path) {
+  load_snapshot(path);
+  restarted_ = true;
 }
 
 void Run::note(const std::string& text) { log_.push_back({time(), text}); }

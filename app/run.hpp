@@ -45,12 +45,17 @@ class Run {
   const std::vector<io::LogEntry>& log() const { return log_; }
   const std::string& scene() const { return scene_; }
   std::string command_line;
+  std::string out_dir;  // where a failure snapshot goes ("" = current folder)
+  // Continue from a snapshot: the next solver(name) of the same solver keeps the restored
+  // state, and advance_to a past time does nothing (so the scene can be run again as is).
+  void restart_from(const std::string& path);
 
   void save_snapshot(const std::string& path) const;
   void load_snapshot(const std::string& path);  // replaces solver, parameters and log
 
  private:
   void apply_pending();
+  void check_finite();  // NaN/Inf: names the quantity and point, writes a last snapshot
   struct Callback {
     int id;
     double interval, next;
@@ -63,6 +68,7 @@ class Run {
   std::vector<std::string> pending_;  // parameter names changed since the last step
   std::vector<Callback> callbacks_;
   int next_id_ = 1;
+  bool restarted_ = false;
   std::vector<io::LogEntry> log_;
 };
 

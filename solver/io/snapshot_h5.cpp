@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "solver/io/hdf5_file.hpp"
 
 namespace adl::io {
 
-void write_snapshot(const std::string& path, const Snapshot& snap) {
+namespace {
+void write_snapshot_to(const std::string& path, const Snapshot& snap) {
   H5Writer h5(path);
   h5.provenance(snap.params, snap.command_line, snap.scene);
   h5.attribute("/provenance", "kind", std::string("snapshot"));
@@ -23,6 +26,23 @@ void write_snapshot(const std::string& path, const Snapshot& snap) {
     char t[48];
     std::snprintf(t, sizeof t, "t~=%.9g: ", snap.log[i].t_tilde);
     h5.attribute("/log", key, std::string(t) + snap.log[i].text);
+  }
+}
+}  // namespace
+
+// Atomic: written under a temporary name in the same folder, then renamed, so a run
+// killed while writing never leaves a corrupt snapshot under the final name.
+void write_snapshot(const std::string& path, const Snapshot& snap) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    write_snapshot_to(tmp, snap);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot move the snapshot into place as '" + path + "'");
   }
 }
 

@@ -111,3 +111,39 @@ TEST(Scripting, MissingSceneFileIsAClearError) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("'/nonexistent/scene.lua' does not exist"), std::string::npos) << r.output;
 }
+
+TEST(Scripting, RestartFromTheCommandLineIsBitIdentical) {
+  const fs::path a = fresh_dir("restart_a"), b = fresh_dir("restart_b");
+  const fs::path s = scene("restart",
+                           "set('fd_points', 300)\nset('alpha0', 2)\nsolver('fd')\nadvance_to(1)\n"
+                           "snapshot('t1.h5')\nadvance_to(2.5)\nwrite_profile('end.csv')\n");
+  const Result straight = run("run " + s.string() + " --out " + a.string());
+  ASSERT_EQ(straight.code, 0) << straight.output;
+  const Result resumed =
+      run("run " + s.string() + " --out " + b.string() + " --restart " + (a / "t1.h5").string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  const auto x = adl::io::read_table_csv((a / "end.csv").string());
+  const auto y = adl::io::read_table_csv((b / "end.csv").string());
+  EXPECT_EQ(adl::io::column(x, "B_tilde"), adl::io::column(y, "B_tilde"));
+  EXPECT_EQ(adl::io::column(x, "z_tilde"), adl::io::column(y, "z_tilde"));
+}
+
+TEST(Scripting, RestartFromAForeignFileIsRefused) {
+  const fs::path junk = fs::temp_directory_path() / "adlayer_junk.h5";
+  std::ofstream(junk) << "garbage";
+  const fs::path s = scene("junk", "solver('fd')\n");
+  const Result r = run("run " + s.string() + " --restart " + junk.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find(junk.string()), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  const Result all = run("--help");
+  EXPECT_EQ(all.code, 0);
+  for (const char* c : {"fd", "params", "run", "console"}) {
+    EXPECT_NE(all.output.find(std::string("  ") + c + " "), std::string::npos) << c;
+    const Result one = run(std::string(c) + " --help");
+    EXPECT_EQ(one.code, 0) << c;
+    EXPECT_NE(one.output.find(std::string("usage: adlayer ") + c), std::string::npos) << one.output;
+  }
+}
