@@ -37,6 +37,7 @@ const std::vector<ParamSpec>& param_table();
 std::vector<ParamSpec> fd_param_specs();
 std::vector<ParamSpec> sph_param_specs();
 std::vector<ParamSpec> grid_param_specs();
+std::vector<ParamSpec> thermal_param_specs();
 const ParamSpec* find_param(std::string_view name);
 // Nearest table name by edit distance (for "did you mean" hints); empty if none is close.
 std::string nearest_param_name(std::string_view name);
