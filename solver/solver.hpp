@@ -17,6 +17,14 @@ struct Profile {
   std::vector<double> B;      // B~
   std::vector<double> vd;     // v_d~ (drift, in the v_d unit of eq. 15)
   std::vector<double> v;      // neutral velocity, z~ per t~ (zero when quasi-static)
+  // Further named fields at the same points, with their unit in the name
+  // (e.g. "T_K", "Gamma_AD_W_m3"): written as extra CSV columns, drawn when asked.
+  std::vector<std::pair<std::string, std::vector<double>>> extra;
+  const std::vector<double>* field(const std::string& name) const {
+    for (const auto& [k, v] : extra)
+      if (k == name) return &v;
+    return nullptr;
+  }
   size_t size() const { return z.size(); }
 };
 

@@ -25,13 +25,17 @@ std::string time_label(double t) {
 void write_profile_csv(const std::string& path, const Profile& p, const TildeUnits& u) {
   auto f = open_for_writing(path);
   f << "# t_tilde=" << p.t_tilde << " t_yr=" << p.t_tilde * u.time / si::yr << "\n";
-  f << "z_tilde,sigma_tilde,rho_tilde,B_tilde,vd_tilde,v_tilde,z_AU,rho_kg_m3,B_nT,vd_m_s,v_m_s\n";
+  f << "z_tilde,sigma_tilde,rho_tilde,B_tilde,vd_tilde,v_tilde,z_AU,rho_kg_m3,B_nT,vd_m_s,v_m_s";
+  for (const auto& [name, data] : p.extra) f << ',' << name;
+  f << '\n';
   for (size_t i = 0; i < p.size(); ++i) {
     const double sigma = i < p.sigma.size() ? p.sigma[i] : 0.0;
     const double v = i < p.v.size() ? p.v[i] : 0.0;
     f << p.z[i] << ',' << sigma << ',' << p.rho[i] << ',' << p.B[i] << ',' << p.vd[i] << ',' << v
       << ',' << p.z[i] * u.length / si::AU << ',' << p.rho[i] * u.density << ','
-      << p.B[i] * u.B * 1e9 << ',' << p.vd[i] * u.vd << ',' << v * u.velocity << '\n';
+      << p.B[i] * u.B * 1e9 << ',' << p.vd[i] * u.vd << ',' << v * u.velocity;
+    for (const auto& [name, data] : p.extra) f << ',' << (i < data.size() ? data[i] : 0.0);
+    f << '\n';
   }
   if (!f) throw std::runtime_error("error while writing '" + path + "'");
 }

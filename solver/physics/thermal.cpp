@@ -13,11 +13,12 @@ namespace adl::thermal {
 namespace {
 constexpr double kCgsToSi = 0.1;  // erg cm^-3 s^-1 -> W m^-3 (1e-7 J / 1e-6 m^3)
 
-// alpha(n), beta(n): log10 alpha and beta linear in log10 n, constant beyond the table.
+// alpha(n), beta(n): log10 alpha and beta linear in log10 n inside the table; below it the
+// low-density limit (every collisional excitation radiated: Lambda ~ n^2), above it constant.
 void interpolate(const std::vector<CoolingEntry>& t, double n, double* alpha, double* beta) {
-  const double x = std::log10(std::max(n, 1e-30));
+  const double x = std::log10(std::max(n, 1e-300));
   if (x <= t.front().log_n) {
-    *alpha = t.front().alpha, *beta = t.front().beta;
+    *alpha = t.front().alpha * std::pow(10.0, 2.0 * (x - t.front().log_n)), *beta = t.front().beta;
     return;
   }
   if (x >= t.back().log_n) {

@@ -2,7 +2,8 @@
 // Heating and cooling of the molecular gas (physics.md; paper eq. 28), each term a
 // separate function with its reference. Rates per unit volume in cgs as published
 // (erg cm^-3 s^-1), converted once to SI (W m^-3) in rates(); Omega is per unit mass (W/kg).
-//   line cooling    Lambda = alpha(n) (T/10 K)^beta(n)       Goldsmith (2001), undepleted
+//   line cooling    Lambda = alpha(n) (T/10 K)^beta(n)       Goldsmith (2001), undepleted;
+//                   below n = 1e2 (outside the table) alpha ~ n^2, the low-density limit
 //   gas-grain       Lambda_gd = c n^2 T^{1/2} (T - T_d)      Keto & Field (2005)
 //   cosmic rays     Gamma_CR = 3.2e-28 (zeta/1e-17) n        Goldsmith & Langer (1978)
 //   ambipolar       Gamma_AD = gamma_AD rho_i rho v_d^2      paper eq. (1) times v_d

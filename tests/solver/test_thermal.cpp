@@ -50,7 +50,7 @@ TEST(Thermal, LineCoolingInterpolatesInLogDensity) {
   EXPECT_DOUBLE_EQ(line_cooling_cgs(1e4, 20.0, c), 5.6e-24 * std::pow(2.0, 2.7));
   const double mid = line_cooling_cgs(std::pow(10.0, 3.5), 10.0, c);
   EXPECT_NEAR(mid, std::sqrt(1.1e-24 * 5.6e-24), 1e-30);  // geometric mean in log-log
-  EXPECT_EQ(line_cooling_cgs(1.0, 10.0, c), 6.3e-26);     // below the table: its first entry
+  EXPECT_NEAR(line_cooling_cgs(1.0, 10.0, c), 6.3e-26 * 1e-4, 1e-40);  // below: ~ n^2
 }
 
 TEST(Thermal, AmbipolarHeatingIsDragTimesDrift) {
