@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +75,14 @@ struct LuaSession::Access {
     }
     throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) +
                       " must be a time (t~ number or a string such as '5.65e4yr')");
+  }
+  static void check_time(lua_State* L, double t) {
+    if (t > self(L).t_max_)
+      throw ScriptError("advancing to t~ = " + std::to_string(t) + " is beyond this session's limit of " +
+                        std::to_string(self(L).t_max_));
+  }
+  static void no_files(lua_State* L, const char* fn) {
+    if (self(L).sandbox_) throw ScriptError(std::string(fn) + " is disabled in the sandbox");
   }
   static void push_value(lua_State* L, const Params& p, const ParamSpec& spec) {
     switch (spec.kind) {
@@ -209,6 +218,7 @@ struct LuaSession::Access {
       Run& r = self(L).run();
       const double dt = time_arg(L, 1, "advance", r.params());
       if (dt < 0) throw ScriptError("advance: dt must be >= 0");
+      check_time(L, r.time() + dt);
       r.advance_to(r.time() + dt);
       return 0;
     });
@@ -216,7 +226,9 @@ struct LuaSession::Access {
   static int advance_to(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      r.advance_to(time_arg(L, 1, "advance_to", r.params()));
+      const double t = time_arg(L, 1, "advance_to", r.params());
+      check_time(L, t);
+      r.advance_to(t);
       return 0;
     });
   }
@@ -227,6 +239,7 @@ struct LuaSession::Access {
       const double t_max = time_arg(L, 2, "advance_until", r.params());
       const double check = time_arg(L, 3, "advance_until", r.params());
       if (!(check > 0)) throw ScriptError("advance_until: check_every must be > 0");
+      check_time(L, t_max);
       lua_pushvalue(L, 1);
       const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
       bool held = false;
@@ -325,6 +338,7 @@ struct LuaSession::Access {
   }
   static int write_profile(lua_State* L) {
     return guarded(L, [&] {
+      no_files(L, "write_profile");
       LuaSession& s = self(L);
       Solver& sv = s.run().solver();
       std::string name = lua_type(L, 1) == LUA_TSTRING
@@ -338,6 +352,7 @@ struct LuaSession::Access {
   }
   static int snapshot(lua_State* L) {
     return guarded(L, [&] {
+      no_files(L, "snapshot");
       LuaSession& s = self(L);
       const std::string path = s.output_path(string_arg(L, 1, "snapshot", "file name"));
       s.run().save_snapshot(path);
@@ -348,6 +363,7 @@ struct LuaSession::Access {
   }
   static int restore(lua_State* L) {
     return guarded(L, [&] {
+      no_files(L, "restore");
       LuaSession& s = self(L);
       std::string path = string_arg(L, 1, "restore", "file name");
       if (!std::filesystem::exists(path)) path = s.output_path(path);
@@ -415,6 +431,22 @@ LuaSession::LuaSession(Run& run, std::string out_dir)
 }
 
 LuaSession::~LuaSession() { lua_close(L_); }
+
+namespace {
+void instruction_limit_hook(lua_State* L, lua_Debug*) {
+  luaL_error(L, "instruction limit of the sandbox reached");
+}
+}  // namespace
+
+void LuaSession::sandbox(long instructions, double t_max) {
+  sandbox_ = true;
+  t_max_ = t_max;
+  for (const char* g : {"os", "io", "require", "dofile", "loadfile", "package", "debug", "collectgarbage"}) {
+    lua_pushnil(L_);
+    lua_setglobal(L_, g);
+  }
+  lua_sethook(L_, instruction_limit_hook, LUA_MASKCOUNT, int(std::min<long>(instructions, 1L << 30)));
+}
 
 std::string LuaSession::output_path(const std::string& name) const {
   if (out_dir_.empty() || std::filesystem::path(name).is_absolute()) return name;

@@ -38,6 +38,12 @@ class LuaSession {
   // Command-line --set names: a scene's set() of these is skipped (the command line wins).
   void lock_parameter(const std::string& name) { locked_.push_back(name); }
 
+  // For untrusted input (the fuzz target): no os/io/file access, no file-writing API
+  // functions, at most `instructions` Lua VM instructions per chunk, no advancing past t_max.
+  void sandbox(long instructions, double t_max);
+  bool sandboxed() const { return sandbox_; }
+  double max_time() const { return t_max_; }
+
   Run& run() { return run_; }
   std::string output_path(const std::string& name) const;
 
@@ -49,6 +55,8 @@ class LuaSession {
   std::string out_dir_;
   lua_State* L_;
   bool console_requested_ = false;
+  bool sandbox_ = false;
+  double t_max_ = 1e300;
   std::vector<std::string> locked_;
 };
 

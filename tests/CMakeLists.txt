@@ -26,3 +26,25 @@ if(TARGET adl_render)
   adl_add_tests(render "adl_core;adl_render")
 endif()
 adl_add_tests(app adl_solver)
+
+# libFuzzer smoke run of the console/scene input (needs clang++; skipped without it).
+find_program(ADL_CLANGXX NAMES clang++ clang++-14)
+find_program(ADL_CLANG NAMES clang clang-14)
+if(ADL_CLANGXX AND ADL_CLANG)
+  include(ExternalProject)
+  ExternalProject_Add(adl_fuzz
+    SOURCE_DIR ${CMAKE_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${ADL_CLANGXX} -DCMAKE_C_COMPILER=${ADL_CLANG}
+               -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  add_test(NAME FuzzConsole.Smoke
+    COMMAND ${CMAKE_BINARY_DIR}/fuzz/fuzz_console -runs=3000 -max_total_time=60 -timeout=10
+            -rss_limit_mb=4096 ${CMAKE_BINARY_DIR}/fuzz_corpus ${CMAKE_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(FuzzConsole.Smoke PROPERTIES TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
+else()
+  message(STATUS "clang++ not found: the libFuzzer smoke test of the console is left out")
+endif()

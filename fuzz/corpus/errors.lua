@@ -1,0 +1,6 @@
+set("alpah0", 1)
+set("rho0", "dense")
+advance_to("1e3yr")
+every(0.05, function() local p = profile() end)
+solver("fd")
+advance(0.15)

@@ -1,0 +1,5 @@
+solver("fd")
+reference("fd")
+advance_until(function() return time() > 0.1 end, 0.2, 0.05)
+local e = error_norms("B")
+set("fd_dt_max", 1e-6)
