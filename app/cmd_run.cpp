@@ -21,6 +21,7 @@ struct SceneOptions {
   std::string scene;
   std::string out_dir;
   std::string restart;
+  bool quiet = false;
   std::vector<std::string> sets;
 };
 
@@ -35,6 +36,7 @@ SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scen
     if (a == "--set") o.sets.push_back(value());
     else if (a == "--out") o.out_dir = value();
     else if (a == "--restart") o.restart = value();
+    else if (a == "--quiet") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
     else if (o.scene.empty()) o.scene = a;
     else throw UsageError("only one scene file may be given, got '" + o.scene + "' and '" + a + "'");
@@ -110,6 +112,7 @@ int run_scene(const std::vector<std::string>& args, const std::string& command_l
   Run run(Params(), o.scene);
   run.command_line = command_line;
   run.out_dir = o.out_dir;
+  run.quiet = o.quiet;
   if (!o.restart.empty()) run.restart_from(o.restart);
   LuaSession lua(run, o.out_dir);
   apply_sets(o, run, lua);
@@ -140,7 +143,7 @@ int run_console(const std::vector<std::string>& args, const std::string& command
 }
 }  // namespace
 
-ADL_COMMAND("run", "SCENE.lua [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5]",
+ADL_COMMAND("run", "SCENE.lua [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5] [--quiet]",
             "run a Lua scene headlessly (docs/scripting.md); exits non-zero on a script error",
             run_scene);
 ADL_COMMAND("console", "[SCENE.lua] [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5]",

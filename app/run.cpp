@@ -97,6 +97,15 @@ void Run::advance_to(double t) {
     return;
   }
   apply_pending();
+  ProgressBar bar(quiet);
+  if (bar.enabled()) {
+    bar.start(s.time(), t, s.name());
+    s.set_progress_hook([&bar](double now) { bar.update(now); });
+  }
+  struct Unhook {
+    Solver& s;
+    ~Unhook() { s.set_progress_hook(nullptr); }
+  } unhook{s};
   const auto reached = [&](double when) { return s.time() >= when - 1e-12 * std::max(1.0, when); };
   while (true) {
     double stop = t;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/progress.hpp"
 #include "solver/io/snapshot_h5.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"
@@ -46,6 +47,7 @@ class Run {
   const std::string& scene() const { return scene_; }
   std::string command_line;
   std::string out_dir;  // where a failure snapshot goes ("" = current folder)
+  bool quiet = false;   // no progress bar
   // Continue from a snapshot: the next solver(name) of the same solver keeps the restored
   // state, and advance_to a past time does nothing (so the scene can be run again as is).
   void restart_from(const std::string& path);

@@ -2,6 +2,7 @@
 // The one interface of adlayer's solvers (quasi-static finite differences,
 // dynamic grid, two-fluid SPH). Profiles are plain arrays in tilde units
 // (paper eq. 15); conversion to SI lives in solver/units.hpp.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -66,6 +67,16 @@ class Solver {
   // Returns the names in `changed` that this solver cannot change mid-run (they act on restart).
   virtual std::vector<std::string> update_parameters(const class Params& params,
                                                      const std::vector<std::string>& changed);
+  // Called with the current t~ after every step (progress display); empty = none.
+  void set_progress_hook(std::function<void(double)> hook) { progress_ = std::move(hook); }
+
+ protected:
+  void report_progress(double t_tilde) const {
+    if (progress_) progress_(t_tilde);
+  }
+
+ private:
+  std::function<void(double)> progress_;
 };
 
 }  // namespace adl

@@ -224,6 +224,7 @@ void FdSolver::advance_to(double t_target) {
     else if (2.0 * dt > remaining) dt = 0.5 * remaining;
     step(dt);
     if (std::abs(t_ - t_target) < 1e-13 * std::max(1.0, t_target)) t_ = t_target;
+    report_progress(t_);
   }
 }
 
