@@ -47,7 +47,26 @@ if(ADL_RENDER_SOURCES)
   add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
   target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
   target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
-  target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB)
+  find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
+  target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
+                        Threads::Threads)
+  # app/frames.cpp (solver output -> FrameData, picture outputs) also as a library of
+  # its own, so that tests/render/test_render_frames tests it without the program.
+  add_library(adl_frames STATIC ${CMAKE_SOURCE_DIR}/app/frames.cpp)
+  target_compile_definitions(adl_frames PUBLIC ADL_HAVE_RENDER=1)
+  target_link_libraries(adl_frames PUBLIC adl_core adl_render)
+  # Deferred to the end of this file, when the test targets exist:
+  # test_render_cli runs the adlayer binary (build it first); test_render_frames needs
+  # adl_frames.
+  function(adl_render_test_extras)
+    if(TARGET test_render_cli AND TARGET adlayer)
+      add_dependencies(test_render_cli adlayer)
+    endif()
+    if(TARGET test_render_frames)
+      target_link_libraries(test_render_frames PRIVATE adl_frames)
+    endif()
+  endfunction()
+  cmake_language(DEFER CALL adl_render_test_extras)
 endif()
 
 # --- app/: the adlayer program -------------------------------------------------

@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+
+#ifdef ADL_HAVE_RENDER
+#include "render/frame.hpp"
+#endif
 
 namespace adl::app {
 
@@ -26,6 +32,65 @@ double parse_time(const std::string& spec, const TildeUnits& u) {
                      "(e.g. 0,3,5 or 5.65e4yr)");
   return v * scale;
 }
+
+void parse_size(const std::string& spec, int& width, int& height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(spec.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw UsageError("--size: '" + spec + "' is not a frame size; allowed is WxH with W and H "
+                     "in 16..8192 pixels (e.g. 1280x720)");
+  width = w, height = h;
+}
+
+namespace {
+long parse_count(const std::string& opt, const std::string& text, long lo, long hi) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+    throw UsageError(opt + ": '" + text + "' is not allowed; give a whole number in " +
+                     std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+// Picture options shared by the run commands; returns false when a is not one of them.
+bool parse_render_option(const std::string& a, const std::function<std::string()>& value,
+                         RenderOptions& r) {
+  if (a == "--frames") r.frames_dir = value();
+  else if (a == "--png") r.png_path = value();
+  else if (a == "--movie") r.movie_path = value();
+  else if (a == "--layout") r.layout = value();
+  else if (a == "--size") parse_size(value(), r.width, r.height);
+  else if (a == "--fps") r.fps = int(parse_count(a, value(), 1, 240));
+  else if (a == "--frame-every") r.frame_every = parse_count(a, value(), 1, 1000000000);
+  else if (a == "--units") {
+    const std::string u = value();
+    if (u != "tilde" && u != "physical")
+      throw UsageError("--units: '" + u + "' is not allowed; allowed are tilde, physical");
+    r.physical_units = u == "physical";
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void check_render_options(const RenderOptions& r) {
+#ifdef ADL_HAVE_RENDER
+  try {
+    render::parse_layout(r.layout);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--layout: ") + e.what());
+  }
+  if (!r.movie_path.empty() && std::filesystem::path(r.movie_path).extension() != ".mp4")
+    throw UsageError("--movie: '" + r.movie_path + "' must end in .mp4");
+#else
+  if (r.wanted())
+    throw UsageError("--frames, --png and --movie need the renderer, and this adlayer was built "
+                     "without it (install libimgui-dev libosmesa6-dev libstb-dev and rebuild)");
+#endif
+}
+}  // namespace
 
 std::vector<double> RunOptions::times() const {
   const TildeUnits u = params.tilde_units();
@@ -58,6 +123,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args,
         if (!item.empty()) o.time_specs.push_back(item);
     } else if (a == "--out") {
       o.out_dir = value(a);
+    } else if (parse_render_option(a, [&] { return value(a); }, o.render)) {
+      // handled
     } else if (std::find(own.begin(), own.end(), a) != own.end()) {
       o.extra.push_back(a);
       o.extra.push_back(value(a));
@@ -66,6 +133,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args,
     }
   }
   o.times();  // validates the time specs now, with the final parameters
+  check_render_options(o.render);
   return o;
 }
 

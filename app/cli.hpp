@@ -3,6 +3,10 @@
 //   --set NAME=VALUE (repeatable; validated by the parameter table)
 //   --times T1,T2,... (t~; a "yr" suffix means years, e.g. 5.65e4yr)
 //   --out DIR
+// and the picture options of every run command (drawn by render/, see docs/rendering.md):
+//   --frames DIR (a PNG per output time, or every K steps with --frame-every K)
+//   --png FILE (the last frame)   --movie FILE.mp4 (through ffmpeg)   --fps N
+//   --layout NAME   --size WxH (default 1280x720)   --units tilde|physical
 // Bad input throws UsageError with a message naming the option and what is allowed.
 #include <stdexcept>
 #include <string>
@@ -17,8 +21,20 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What to draw and where; empty paths mean "not wanted".
+struct RenderOptions {
+  std::string frames_dir, png_path, movie_path;
+  std::string layout = "profiles";
+  int width = 1280, height = 720;
+  bool physical_units = false;  // --units physical: AU, kg/m^3, nT, km/s
+  long frame_every = 0;         // steps between frames; 0: one frame per output time
+  int fps = 10;                 // movie frames per second
+  bool wanted() const { return !frames_dir.empty() || !png_path.empty() || !movie_path.empty(); }
+};
+
 struct RunOptions {
   Params params;
+  RenderOptions render;
   std::vector<std::string> time_specs;  // as given; see times()
   std::string out_dir;
   std::vector<std::string> extra;       // options a command handles itself
@@ -31,6 +47,8 @@ struct RunOptions {
 RunOptions parse_run_options(const std::vector<std::string>& args,
                              const std::vector<std::string>& own = {});
 double parse_time(const std::string& spec, const TildeUnits& u);
+// "1280x720" -> width, height (16..8192 each); throws UsageError naming --size.
+void parse_size(const std::string& spec, int& width, int& height);
 // Creates DIR (and parents) and checks it is writable.
 void prepare_out_dir(const std::string& dir);
 

@@ -28,7 +28,11 @@ Result run(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("adlayer_test_" + name);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string unique = std::string(info->test_suite_name()) + "_" + info->name();
+  for (char& c : unique)
+    if (c == '/') c = '_';
+  const fs::path d = fs::temp_directory_path() / ("adlayer_test_" + name + "_" + unique);
   fs::remove_all(d);
   return d;
 }

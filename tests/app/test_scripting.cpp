@@ -17,7 +17,11 @@ struct Result {
 };
 
 Result run(const std::string& args, const std::string& stdin_text = "") {
-  const fs::path input = fs::temp_directory_path() / "adlayer_test_stdin.txt";
+  // One stdin file per test: ctest runs tests in parallel processes.
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path input = fs::temp_directory_path() /
+                         ("adlayer_stdin_" + std::string(info->test_suite_name()) + "_" +
+                          info->name());
   std::ofstream(input) << stdin_text;
   const std::string cmd = std::string(ADL_BINARY) + " " + args + " < " + input.string() + " 2>&1";
   Result r{0, {}};

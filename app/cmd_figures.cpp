@@ -1,0 +1,51 @@
+// adlayer figures: the paper's figures regenerated from adlayer's own solvers
+// (Fig. 1: the initial layer; Fig. 2: finite differences at t~ = 0, 3, 5, 10, 20).
+#ifdef ADL_HAVE_RENDER
+#include <algorithm>
+#include <cstdio>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "app/frames.hpp"
+#include "render/frame.hpp"
+#include "render/output.hpp"
+#include "solver/fd/fd_solver.hpp"
+
+namespace {
+using namespace adl;
+
+int run_figures(const std::vector<std::string>& args, const std::string&) {
+  app::RunOptions o = app::parse_run_options(args);
+  app::prepare_out_dir(o.out_dir);
+  if (o.render.wanted())
+    throw app::UsageError("--frames, --png and --movie are for the run commands; figures writes "
+                          "fig1.png and fig2.png to --out");
+  const bool sized = std::find(args.begin(), args.end(), "--size") != args.end();
+  auto write = [&](const render::FrameData& frame, render::Layout layout, int w, int h,
+                   const std::string& name) {
+    if (sized) w = o.render.width, h = o.render.height;
+    render::Renderer renderer(w, h);
+    const std::string path = o.out_dir + "/" + name;
+    render::write_png(path, renderer.render(frame, layout));
+    std::printf("figures: wrote %s (%dx%d)\n", path.c_str(), w, h);
+  };
+
+  write(app::paper_fig1(o.params), render::Layout::PaperFig1, 1100, 960, "fig1.png");
+
+  std::vector<double> times = o.times();
+  if (times.empty()) times = {0, 3, 5, 10, 20};
+  FdSolver solver(FdConfig::from(o.params));
+  std::vector<Profile> profiles;
+  for (double t : times) {
+    solver.advance_to(t);
+    profiles.push_back(solver.profile());
+  }
+  write(app::paper_fig2(profiles), render::Layout::PaperFig2, 1400, 700, "fig2.png");
+  return 0;
+}
+}  // namespace
+
+ADL_COMMAND("figures", "--out DIR [--set NAME=VALUE]... [--times T1,...] [--size WxH]",
+            "the paper's Fig. 1 and Fig. 2 (a, b) as PNG files, drawn from adlayer's solvers",
+            run_figures);
+#endif

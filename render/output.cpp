@@ -1,0 +1,213 @@
+#include "render/output.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+// libstb.so already holds the implementation: only the declarations here.
+#include <stb_image_write.h>
+
+extern char** environ;
+
+namespace adl::render {
+
+void write_png(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+    throw OutputError("PNG '" + path + "': the image is empty or malformed");
+  // Frames are opaque: RGB only, a quarter less to compress. Level 5 is stb's fastest
+  // (its default 8 searches longer hash chains for 1-2 % smaller files).
+  std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
+  for (size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
+    rgb[j] = image.rgba[i];
+    rgb[j + 1] = image.rgba[i + 1];
+    rgb[j + 2] = image.rgba[i + 2];
+  }
+  stbi_write_png_compression_level = 5;
+  if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
+    throw OutputError("cannot write PNG '" + path + "'");
+}
+
+PngSequence::PngSequence(std::string dir, std::string prefix, int threads)
+    : dir_(std::move(dir)), prefix_(std::move(prefix)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (!std::filesystem::is_directory(dir_))
+    throw OutputError("cannot create frame folder '" + dir_ + "': " + ec.message());
+  if (threads <= 0) threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  queue_limit_ = 2 * size_t(threads);
+  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+}
+
+PngSequence::~PngSequence() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  for (auto& t : workers_) t.join();
+}
+
+void PngSequence::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopping, nothing left
+    Job job = std::move(queue_.front());
+    queue_.pop_front();
+    ++busy_;
+    lock.unlock();
+    changed_.notify_all();  // room in the queue
+    std::string failure;
+    try {
+      write_png(job.path, job.image);
+    } catch (const OutputError& e) {
+      failure = e.what();
+    }
+    lock.lock();
+    --busy_;
+    if (!failure.empty() && error_.empty()) error_ = failure;
+    changed_.notify_all();
+  }
+}
+
+void PngSequence::rethrow_error() {
+  if (!error_.empty()) throw OutputError(error_);
+}
+
+std::string PngSequence::write(const Image& image) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%05d.png", count_);
+  const std::string path = dir_ + "/" + prefix_ + name;
+  std::unique_lock<std::mutex> lock(mutex_);
+  rethrow_error();
+  changed_.wait(lock, [&] { return queue_.size() < queue_limit_; });
+  queue_.push_back({path, image});
+  ++count_;
+  lock.unlock();
+  changed_.notify_all();
+  return path;
+}
+
+void PngSequence::finish() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
+  rethrow_error();
+}
+
+std::string find_executable(const std::string& name) {
+  auto executable = [](const std::string& p) {
+    struct stat st;
+    return stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(p.c_str(), X_OK) == 0;
+  };
+  if (name.find('/') != std::string::npos) return executable(name) ? name : "";
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const std::string candidate = dir + "/" + name;
+    if (executable(candidate)) return candidate;
+  }
+  return "";
+}
+
+MovieWriter::MovieWriter(const std::string& path, int width, int height,
+                         const MovieOptions& options)
+    : path_(path), width_(width), height_(height) {
+  const std::string ffmpeg = find_executable(options.ffmpeg);
+  if (ffmpeg.empty())
+    throw OutputError("cannot write movie '" + path + "': '" + options.ffmpeg +
+                      "' was not found on PATH; install it (Debian: apt-get install ffmpeg) "
+                      "or write PNG frames with --frames DIR instead");
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string fps = std::to_string(std::max(1, options.fps));
+  std::vector<std::string> args = {ffmpeg, "-nostdin", "-y", "-loglevel", "error",
+                                   "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size,
+                                   "-r", fps, "-i", "-", "-c:v", "libx264", "-pix_fmt", "yuv420p"};
+  if (width % 2 || height % 2) {  // yuv420p needs even sizes
+    args.push_back("-vf");
+    args.push_back("pad=ceil(iw/2)*2:ceil(ih/2)*2");
+  }
+  args.push_back(path);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  int fds[2];
+  if (pipe(fds) != 0) throw OutputError("cannot open a pipe to ffmpeg: " + std::string(std::strerror(errno)));
+  fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[0]);
+  if (rc != 0) {
+    close(fds[1]);
+    throw OutputError("cannot start '" + ffmpeg + "': " + std::strerror(rc));
+  }
+  pid_ = pid;
+  pipe_fd_ = fds[1];
+}
+
+MovieWriter::~MovieWriter() {
+  try {
+    finish();
+  } catch (const OutputError&) {
+  }
+}
+
+void MovieWriter::add(const Image& image) {
+  if (pipe_fd_ < 0) throw OutputError("movie '" + path_ + "' is already finished");
+  if (image.width != width_ || image.height != height_)
+    throw OutputError("movie '" + path_ + "': frame size differs from the movie's");
+  // A dead ffmpeg must give an error here, not SIGPIPE.
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &ignore, &previous);
+  const uint8_t* p = image.rgba.data();
+  size_t left = image.rgba.size();
+  int error = 0;
+  while (left > 0) {
+    const ssize_t n = ::write(pipe_fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = errno;
+      break;
+    }
+    p += n;
+    left -= size_t(n);
+  }
+  sigaction(SIGPIPE, &previous, nullptr);
+  if (left > 0)
+    throw OutputError("movie '" + path_ + "': ffmpeg stopped reading frames (" +
+                      std::strerror(error) + ")");
+  ++frames_;
+}
+
+void MovieWriter::finish() {
+  if (pipe_fd_ < 0) return;
+  close(pipe_fd_);
+  pipe_fd_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw OutputError("ffmpeg failed to write movie '" + path_ + "'");
+}
+
+}  // namespace adl::render
