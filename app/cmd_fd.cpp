@@ -3,7 +3,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
-#include "solver/fd/fd_solver.hpp"
+#include "app/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
 
@@ -44,7 +44,9 @@ int run_fd(const std::vector<std::string>& args, const std::string& command_line
                           "the step-based option is for sph and grid");
   app::prepare_out_dir(o.out_dir);
   const TildeUnits u = o.params.tilde_units();
-  FdSolver solver(FdConfig::from(o.params));
+  // The factory: with energy_equation on, the fd layer carries the isobaric energy equation.
+  const std::unique_ptr<Solver> solver_ptr = app::make_solver("fd", o.params);
+  Solver& solver = *solver_ptr;
 #ifdef ADL_HAVE_RENDER
   app::PictureOutput pictures(o.render, "fd");
   const Profile initial = solver.profile();
