@@ -141,6 +141,27 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   return lines;
 }
 
+render::FrameData solver_frame(const std::string& solver, const Params& params, bool physical,
+                               const Profile& initial, const Profile& now, const Diagnostics& d,
+                               const Diagnostics& first, const std::vector<std::string>& log,
+                               const std::vector<ProfileCurve>& references) {
+  const TildeUnits u = params.tilde_units();
+  const PlotUnits units{physical, u};
+  std::vector<ProfileCurve> curves = {
+      {solver + "  t̃ = " + short_number(now.t_tilde), &now, render::palette::blue}};
+  for (const auto& r : references) curves.push_back(r);
+  if (now.t_tilde > 0)
+    curves.push_back({"t̃ = 0", &initial, render::palette::grey, render::SeriesStyle::Dashed, 1.5f});
+  render::FrameData f;
+  f.title = "adlayer " + solver + "    t̃ = " + short_number(now.t_tilde) + "   (" +
+            short_number(now.t_tilde * u.time / si::yr) + " yr)";
+  f.panels = profile_panels(curves, units, params.real("alpha0"));
+  f.hud_title = solver + " state";
+  f.hud = hud_lines(now.t_tilde, d, first, params);
+  f.log = log;
+  return f;
+}
+
 render::FrameData paper_fig1(const Params& params) {
   const TildeUnits u = params.tilde_units();
   const LayerCase c = params.layer_case();

@@ -56,6 +56,13 @@ std::vector<render::Panel> profile_panels(const std::vector<ProfileCurve>& curve
 std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
                                        const Diagnostics& first, const Params& params);
 
+// The frame of a profile solver (fd, grid): B, rho and v_d now over the initial state
+// (dashed), any reference profiles as further lines, the heads-up facts and the log.
+render::FrameData solver_frame(const std::string& solver, const Params& params, bool physical,
+                               const Profile& initial, const Profile& now, const Diagnostics& d,
+                               const Diagnostics& first, const std::vector<std::string>& log,
+                               const std::vector<ProfileCurve>& references = {});
+
 // Paper Fig. 1: the initial neutral density, ion density and drift velocity, cloud and
 // out-of-cloud medium (shaded beyond 4.5 z_inf), in AU, kg/m^3 and km/s.
 render::FrameData paper_fig1(const Params& params);

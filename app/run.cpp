@@ -7,16 +7,18 @@
 
 #include "solver/fd/fd_solver.hpp"
 #include "solver/fd/fd_thermal.hpp"
+#include "solver/grid/grid_solver.hpp"
 
 namespace adl::app {
 
-std::vector<std::string> solver_names() { return {"fd"}; }
+std::vector<std::string> solver_names() { return {"fd", "grid"}; }
 
 std::unique_ptr<Solver> make_solver(const std::string& name, const Params& params) {
   if (name == "fd") {
     if (params.boolean("energy_equation")) return std::make_unique<FdThermalSolver>(params);
     return std::make_unique<FdSolver>(FdConfig::from(params));
   }
+  if (name == "grid") return std::make_unique<GridSolver>(GridConfig::from(params));
   std::string known;
   for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::runtime_error("unknown solver '" + name + "'; known solvers: " + known);

@@ -9,7 +9,8 @@ find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/physics/*.cpp
-     ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp)
+     ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp ${ADL_ROOT}/solver/grid/*.cpp
+     ${ADL_ROOT}/solver/sph/*.cpp)
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 add_executable(fuzz_console fuzz_console.cpp ${core} ${ADL_ROOT}/app/run.cpp
                ${ADL_ROOT}/app/lua_api.cpp ${ADL_ROOT}/app/cli.cpp)

@@ -65,4 +65,25 @@ ErrorNorms error_norms(const std::vector<double>& z, const std::vector<double>& 
   return n;
 }
 
+Parity field_parity(const std::string& column) {
+  const std::string base = column.substr(0, column.find('_'));
+  return (base == "vd" || base == "v") ? Parity::Antisymmetric : Parity::Symmetric;
+}
+
+const std::vector<std::string>& norm_names() {
+  static const std::vector<std::string> names{"L1", "L2", "Linf", "L1_rel", "L2_rel"};
+  return names;
+}
+
+double norm_value(const ErrorNorms& n, const std::string& name) {
+  if (name == "L1") return n.L1;
+  if (name == "L2") return n.L2;
+  if (name == "Linf") return n.Linf;
+  if (name == "L1_rel") return n.L1_rel;
+  if (name == "L2_rel") return n.L2_rel;
+  std::string allowed;
+  for (const auto& k : norm_names()) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw std::invalid_argument("unknown norm '" + name + "'; allowed: " + allowed);
+}
+
 }  // namespace adl

@@ -9,6 +9,7 @@
 // antisymmetric ones (v_d, v) as f(-z) = -f(z).
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace adl {
@@ -33,5 +34,14 @@ double interpolate_linear(const std::vector<double>& x, const std::vector<double
 ErrorNorms error_norms(const std::vector<double>& z, const std::vector<double>& f,
                        const std::vector<double>& z_ref, const std::vector<double>& f_ref,
                        const NormWindow& window = {});
+
+// Parity of a profile column by its name: v_d and v (vd_tilde, v_tilde, vd_m_s, v_m_s, ...)
+// are antisymmetric about the mid-plane, everything else (rho, B, ...) symmetric.
+Parity field_parity(const std::string& column);
+
+// Names of the norms, in the order of ErrorNorms: L1, L2, Linf, L1_rel, L2_rel.
+const std::vector<std::string>& norm_names();
+// A norm by name; throws std::invalid_argument listing norm_names() if unknown.
+double norm_value(const ErrorNorms& norms, const std::string& name);
 
 }  // namespace adl

@@ -4,8 +4,34 @@
 namespace adl {
 
 std::vector<ParamSpec> grid_param_specs() {
-  // using K = ParamKind;  (add this module's parameters here)
+  using K = ParamKind;
   return {
+      // --- dynamic Lagrangian grid (eqs. 10, 12, 13 with inertia; solver/grid) ----------
+      {"grid_points", "1", K::Integer, 2000, 16, 200000,
+       "grid nodes of the dynamic grid solver from the mid-plane to the outer edge", "grid"},
+      {"grid_edge", "1", K::Choice, 0, 0, 1,
+       "outer edge of the dynamic grid: surface = full layer to sigma~ = 1 with zero total "
+       "pressure; truncated = cut at grid_edge_zinf with the initial total pressure held",
+       "grid", {"surface", "truncated"}},
+      {"grid_zmax", "z_inf", K::Real, 11.0, 4.0, 30.0,
+       "outermost node (initial z / z_inf) of the surface edge; the last cell reaches sigma~ = 1",
+       "grid"},
+      {"grid_edge_zinf", "z_inf", K::Real, 4.5, 0.5, 30.0,
+       "truncated edge: initial z / z_inf of the mass coordinate where the layer is cut", "grid"},
+      {"grid_dt_max", "t~", K::Real, 0.005, 1e-6, 1.0,
+       "largest time step of the dynamic grid solver (BDF2), in tilde time units", "grid"},
+      {"grid_viscosity", "1", K::Real, 1.0, 0.0, 10.0,
+       "quadratic artificial viscosity Q = c rho dv^2 in compression (von Neumann-Richtmyer; "
+       "second order where the flow is smooth); 0 = off",
+       "grid"},
+      {"grid_viscosity_linear", "1", K::Real, 0.0, 0.0, 10.0,
+       "linear artificial bulk viscosity Q = -c rho a dv (first order in the cell width); 0 = off",
+       "grid"},
+      {"grid_drift", "1", K::Boolean, 1, 0, 1,
+       "ambipolar drift on (true) or off (false: flux frozen into the neutrals)", "grid"},
+      {"grid_time_ratio_scale", "1", K::Real, 1.0, 1e-4, 100.0,
+       "multiplies the ratio of the dynamical to the ambipolar time unit (0 -> quasi-static)",
+       "grid"},
   };
 }
 

@@ -12,9 +12,8 @@ function(adl_add_tests dir libs)
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       ADL_BINARY="${CMAKE_BINARY_DIR}/adlayer" ADL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    if(dir STREQUAL "app")
-      add_dependencies(${name} adlayer)
-    endif()
+    # Tests may run the adlayer binary (ADL_BINARY): build it first.
+    add_dependencies(${name} adlayer)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endfunction()

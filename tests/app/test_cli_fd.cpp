@@ -112,3 +112,16 @@ TEST(CliFd, UnknownCommandIsAnError) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
 }
+
+TEST(CliGrid, DrawsItsLastFrameThroughTheSharedRunner) {
+  const fs::path out = temp_dir("grid_png");
+  const Result r = run("grid --set grid_points=200 --set grid_edge=truncated --times 0.1 --out " +
+                       out.string() + " --png " + (out / "last.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream png(out / "last.png", std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_TRUE(fs::exists(out / "grid_t0.1.csv"));
+  EXPECT_TRUE(fs::exists(out / "grid_summary.csv"));
+}

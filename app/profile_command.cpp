@@ -1,0 +1,78 @@
+#include "app/profile_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/cli.hpp"
+#include "app/run.hpp"
+#include "solver/io/csv.hpp"
+#include "solver/io/profile_h5.hpp"
+
+#ifdef ADL_HAVE_RENDER
+#include "app/frames.hpp"
+#endif
+
+namespace adl::app {
+
+int run_profile_command(const ProfileCommand& c, const std::vector<std::string>& args,
+                        const std::string& command_line) {
+  RunOptions o = parse_run_options(args);
+  if (o.time_specs.empty()) throw UsageError("--times T1,T2,... is required");
+  if (o.render.frame_every > 0)
+    throw UsageError("--frame-every: " + c.solver +
+                     " draws one frame per output time (--times); the step-based option is for sph");
+  prepare_out_dir(o.out_dir);
+  const TildeUnits u = o.params.tilde_units();
+  const std::unique_ptr<Solver> solver = make_solver(c.solver, o.params);
+  if (c.banner) std::printf("%s: %s\n", c.solver.c_str(), c.banner(o.params).c_str());
+  const Profile initial = solver->profile();
+  const Diagnostics first = solver->diagnostics();
+#ifdef ADL_HAVE_RENDER
+  PictureOutput pictures(o.render, c.solver);
+#endif
+  std::vector<std::string> log;
+  io::Table summary{{"t_tilde", "t_yr"}, {}};
+  for (const auto& k : c.summary_keys) summary.columns.push_back(k);
+  summary.columns.insert(summary.columns.end(), {"steps", "wall_s"});
+  std::vector<Profile> profiles;
+  const auto start = std::chrono::steady_clock::now();
+  for (double t : o.times()) {
+    solver->advance_to(t);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Profile p = solver->profile();
+    const Diagnostics d = solver->diagnostics();
+    io::write_profile_csv(o.out_dir + "/" + c.solver + "_t" + io::time_label(t) + ".csv", p, u);
+    std::vector<double> row = {t, t * u.time / si::yr};
+    char line[512];
+    int len = std::snprintf(line, sizeof line, "%s: t~ = %-8g (%.4g yr)", c.solver.c_str(), t,
+                            t * u.time / si::yr);
+    for (const auto& k : c.summary_keys) {
+      row.push_back(d.get(k));
+      if (len < int(sizeof line))
+        len += std::snprintf(line + len, sizeof line - size_t(len), "  %s = %.6g", k.c_str(), d.get(k));
+    }
+    row.push_back(double(d.steps));
+    row.push_back(wall);
+    summary.rows.push_back(row);
+    if (len < int(sizeof line))
+      std::snprintf(line + len, sizeof line - size_t(len), "  steps = %ld  wall = %.2f s", d.steps, wall);
+    std::printf("%s\n", line);
+    log.push_back(line);
+#ifdef ADL_HAVE_RENDER
+    if (pictures.wanted())
+      pictures.add(solver_frame(c.solver, o.params, o.render.physical_units, initial, p, d, first, log));
+#endif
+    profiles.push_back(p);
+  }
+  io::write_table_csv(o.out_dir + "/" + c.solver + "_summary.csv", summary);
+  io::write_profiles_h5(o.out_dir + "/" + c.solver + ".h5", c.solver, profiles, summary, o.params,
+                        command_line);
+  std::printf("%s: wrote %zu profiles, %s_summary.csv and %s.h5 to %s\n", c.solver.c_str(),
+              profiles.size(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
+#ifdef ADL_HAVE_RENDER
+  pictures.finish();
+#endif
+  return 0;
+}
+
+}  // namespace adl::app

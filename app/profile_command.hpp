@@ -1,0 +1,23 @@
+#pragma once
+// The run commands of the profile solvers (fd, grid): one loop over the output times that
+// writes <solver>_t<T>.csv, <solver>_summary.csv, <solver>.h5 and, when asked, frames,
+// the last PNG and a movie (--frames/--png/--movie).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/solver.hpp"
+
+namespace adl::app {
+
+struct ProfileCommand {
+  std::string solver;                         // factory name (app/run.hpp)
+  std::vector<std::string> summary_keys;      // diagnostics written per output time
+  std::function<std::string(const Params&)> banner;  // optional first line
+};
+
+int run_profile_command(const ProfileCommand& command, const std::vector<std::string>& args,
+                        const std::string& command_line);
+
+}  // namespace adl::app
