@@ -46,6 +46,14 @@ const std::vector<ApiFunction>& api_functions() {
       {"write_profile", "write_profile([path])", "write the main solver's profile as CSV (default <solver>_t<T>.csv)"},
       {"snapshot", "snapshot(path)", "write an HDF5 snapshot for an exact restart"},
       {"restore", "restore(path)", "continue from an HDF5 snapshot (solver, parameters, log)"},
+      {"frame", "frame([path [, layout]])",
+       "draw the main solver (with references and the initial state) to a PNG; default "
+       "<solver>_t<T>.png, layout profiles|particles|full"},
+      {"frame_size", "frame_size(width, height)", "pixel size of frames and movies (default 1280x720)"},
+      {"frame_units", "frame_units('tilde' | 'physical')", "axes in tilde units or AU, kg/m^3, nT, km/s"},
+      {"movie_start", "movie_start(path [, fps [, layout]])", "start a movie (ffmpeg); add frames with movie_frame()"},
+      {"movie_frame", "movie_frame()", "add the current state to the movie"},
+      {"movie_stop", "movie_stop()", "finish the movie; returns the number of frames"},
       {"log", "log(text)", "add a line to the run's log (shown on frames, kept in snapshots)"},
       {"history", "history()", "the log as a list of strings"},
       {"console", "console()", "hand over to the interactive console when the scene ends"},
@@ -371,6 +379,62 @@ struct LuaSession::Access {
       return 0;
     });
   }
+  static int frame(lua_State* L) {
+    return guarded(L, [&] {
+      no_files(L, "frame");
+      LuaSession& s = self(L);
+      Solver& sv = s.run().solver();
+      const std::string name = lua_type(L, 1) == LUA_TSTRING
+                                   ? lua_tostring(L, 1)
+                                   : sv.name() + "_t" + io::time_label(sv.time()) + ".png";
+      const std::string layout = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "profiles";
+      const std::string path = s.output_path(name);
+      s.pictures_.frame(s.run(), path, layout);
+      lua_pushstring(L, path.c_str());
+      return 1;
+    });
+  }
+  static int frame_size(lua_State* L) {
+    return guarded(L, [&] {
+      if (lua_type(L, 1) != LUA_TNUMBER || lua_type(L, 2) != LUA_TNUMBER)
+        throw ScriptError("frame_size: width and height must be numbers");
+      self(L).pictures_.set_size(int(lua_tointeger(L, 1)), int(lua_tointeger(L, 2)));
+      return 0;
+    });
+  }
+  static int frame_units(lua_State* L) {
+    return guarded(L, [&] {
+      const std::string u = string_arg(L, 1, "frame_units", "'tilde' or 'physical'");
+      if (u != "tilde" && u != "physical")
+        throw ScriptError("frame_units: '" + u + "' is not allowed; allowed are 'tilde', 'physical'");
+      self(L).pictures_.set_physical_units(u == "physical");
+      return 0;
+    });
+  }
+  static int movie_start(lua_State* L) {
+    return guarded(L, [&] {
+      no_files(L, "movie_start");
+      LuaSession& s = self(L);
+      const std::string path = s.output_path(string_arg(L, 1, "movie_start", "file name"));
+      const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : 10;
+      const std::string layout = lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : "profiles";
+      s.pictures_.movie_start(path, fps, layout);
+      s.run().note("movie " + path + " started");
+      return 0;
+    });
+  }
+  static int movie_frame(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).pictures_.movie_frame(self(L).run());
+      return 0;
+    });
+  }
+  static int movie_stop(lua_State* L) {
+    return guarded(L, [&] {
+      lua_pushinteger(L, self(L).pictures_.movie_stop());
+      return 1;
+    });
+  }
   static int log(lua_State* L) {
     return guarded(L, [&] {
       self(L).run().note(string_arg(L, 1, "log", "text"));
@@ -420,6 +484,9 @@ LuaSession::LuaSession(Run& run, std::string out_dir)
       {"profile", Access::profile},   {"diagnostics", Access::diagnostics},
       {"error_norms", Access::error_norms}, {"write_profile", Access::write_profile},
       {"snapshot", Access::snapshot}, {"restore", Access::restore},
+      {"frame", Access::frame},       {"frame_size", Access::frame_size},
+      {"frame_units", Access::frame_units}, {"movie_start", Access::movie_start},
+      {"movie_frame", Access::movie_frame}, {"movie_stop", Access::movie_stop},
       {"log", Access::log},           {"history", Access::history},
       {"console", Access::console},   {"help", Access::help},
   };

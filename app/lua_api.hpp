@@ -1,10 +1,12 @@
 #pragma once
 // The Lua 5.4 scripting API of adlayer (docs/scripting.md): scenes are Lua scripts,
 // the console evaluates the same calls line by line.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "app/run.hpp"
+#include "app/run_frames.hpp"
 
 struct lua_State;
 
@@ -55,6 +57,7 @@ class LuaSession {
   std::string out_dir_;
   lua_State* L_;
   bool console_requested_ = false;
+  RunPictures pictures_;
   bool sandbox_ = false;
   double t_max_ = 1e300;
   std::vector<std::string> locked_;

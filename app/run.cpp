@@ -62,10 +62,16 @@ void Run::use_solver(const std::string& name) {
   }
   restarted_ = false;
   solver_ = make_solver(name, params_);
+  remember_start();
   for (auto& r : references_) r = make_solver(r->name(), params_);
   pending_.clear();
   for (auto& c : callbacks_) c.next = c.interval;
   log_.push_back({0.0, "solver " + name + " started"});
+}
+
+void Run::remember_start() {
+  initial_profile_ = solver_->profile();
+  first_diagnostics_ = solver_->diagnostics();
 }
 
 void Run::add_reference(const std::string& name) {
@@ -187,6 +193,7 @@ void Run::load_snapshot(const std::string& path) {
   s->restore(snap.state);
   params_ = snap.params;
   solver_ = std::move(s);
+  remember_start();
   for (auto& r : references_) {
     r = make_solver(r->name(), params_);
     r->advance_to(solver_->time());

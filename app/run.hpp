@@ -37,6 +37,9 @@ class Run {
   std::vector<Solver*> references();
 
   double time() const;  // t~ (0 before a solver is chosen)
+  // The main solver's state when it started (or was restored): drawn under the current one.
+  const Profile& initial_profile() const { return initial_profile_; }
+  const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
   void advance_to(double t_tilde);
   // Calls fn every `interval` of t~ during advance_to (first call at the next multiple).
   int every(double interval, std::function<void()> fn);
@@ -66,6 +69,9 @@ class Run {
   Params params_;
   std::string scene_;
   std::unique_ptr<Solver> solver_;
+  Profile initial_profile_;
+  Diagnostics first_diagnostics_;
+  void remember_start();
   std::vector<std::unique_ptr<Solver>> references_;
   std::vector<std::string> pending_;  // parameter names changed since the last step
   std::vector<Callback> callbacks_;

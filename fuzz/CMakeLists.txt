@@ -13,7 +13,7 @@ file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/phy
      ${ADL_ROOT}/solver/sph/*.cpp)
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 add_executable(fuzz_console fuzz_console.cpp ${core} ${ADL_ROOT}/app/run.cpp
-               ${ADL_ROOT}/app/lua_api.cpp ${ADL_ROOT}/app/cli.cpp)
+               ${ADL_ROOT}/app/lua_api.cpp ${ADL_ROOT}/app/cli.cpp ${ADL_ROOT}/app/run_frames.cpp)
 target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
 target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz")
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})

@@ -151,3 +151,32 @@ TEST(Cli, HelpForEveryCommand) {
     EXPECT_NE(one.output.find(std::string("usage: adlayer ") + c), std::string::npos) << one.output;
   }
 }
+
+TEST(Scripting, FramesAndMoviesFromAScene) {
+  const fs::path out = fresh_dir("frames_scene");
+  const fs::path s = scene("frames",
+                           "set('fd_points', 200)\nsolver('fd')\nframe('a.png')\n"
+                           "movie_start('m.mp4', 5)\nevery(0.25, function() movie_frame() end)\n"
+                           "advance_to(1)\nprint('movie frames=' .. movie_stop())\nframe('b.png', 'full')\n");
+  const Result r = run("run " + s.string() + " --out " + out.string());
+  const bool have_ffmpeg = std::system("command -v ffmpeg > /dev/null 2>&1") == 0;
+  if (!have_ffmpeg) {
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+    return;
+  }
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("movie frames=4"), std::string::npos) << r.output;
+  for (const char* f : {"a.png", "b.png", "m.mp4"}) EXPECT_GT(fs::file_size(out / f), 1000u) << f;
+  // The state changed between the two frames: the PNGs differ.
+  std::ifstream a(out / "a.png", std::ios::binary), b(out / "b.png", std::ios::binary);
+  const std::string pa((std::istreambuf_iterator<char>(a)), {}), pb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_NE(pa, pb);
+}
+
+TEST(Scripting, BadLayoutIsAClearError) {
+  const fs::path s = scene("badlayout", "solver('fd')\nframe('x.png', 'nonsense')\n");
+  const Result r = run("run " + s.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("layout 'nonsense' is not known"), std::string::npos) << r.output;
+}
