@@ -53,6 +53,7 @@ const std::vector<ApiFunction>& api_functions() {
       {"frame_units", "frame_units('tilde' | 'physical')", "axes in tilde units or AU, kg/m^3, nT, km/s"},
       {"movie_start", "movie_start(path [, fps [, layout]])", "start a movie (ffmpeg); add frames with movie_frame()"},
       {"movie_frame", "movie_frame()", "add the current state to the movie"},
+      {"paper_figure", "paper_figure(n, path)", "the paper's Fig. n (1, 2) from the current parameters"},
       {"movie_stop", "movie_stop()", "finish the movie; returns the number of frames"},
       {"log", "log(text)", "add a line to the run's log (shown on frames, kept in snapshots)"},
       {"history", "history()", "the log as a list of strings"},
@@ -423,6 +424,17 @@ struct LuaSession::Access {
       return 0;
     });
   }
+  static int paper_figure(lua_State* L) {
+    return guarded(L, [&] {
+      no_files(L, "paper_figure");
+      LuaSession& s = self(L);
+      if (lua_type(L, 1) != LUA_TNUMBER) throw ScriptError("paper_figure: argument 1 must be 1 or 2");
+      const std::string path = s.output_path(string_arg(L, 2, "paper_figure", "file name"));
+      s.pictures_.paper_figure(int(lua_tointeger(L, 1)), s.run(), path);
+      lua_pushstring(L, path.c_str());
+      return 1;
+    });
+  }
   static int movie_frame(lua_State* L) {
     return guarded(L, [&] {
       self(L).pictures_.movie_frame(self(L).run());
@@ -487,6 +499,7 @@ LuaSession::LuaSession(Run& run, std::string out_dir)
       {"frame", Access::frame},       {"frame_size", Access::frame_size},
       {"frame_units", Access::frame_units}, {"movie_start", Access::movie_start},
       {"movie_frame", Access::movie_frame}, {"movie_stop", Access::movie_stop},
+      {"paper_figure", Access::paper_figure},
       {"log", Access::log},           {"history", Access::history},
       {"console", Access::console},   {"help", Access::help},
   };

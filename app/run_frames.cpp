@@ -90,6 +90,26 @@ int RunPictures::movie_stop() {
 
 bool RunPictures::recording() const { return bool(movie_); }
 
+void RunPictures::paper_figure(int n, Run& run, const std::string& path) {
+  if (n == 1) {
+    render::Renderer r(1100, 960);
+    render::write_png(path, r.render(paper_fig1(run.params()), render::Layout::PaperFig1));
+    return;
+  }
+  if (n == 2) {
+    const auto fd = make_solver("fd", run.params());
+    std::vector<Profile> profiles;
+    for (double t : {0.0, 3.0, 5.0, 10.0, 20.0}) {
+      fd->advance_to(t);
+      profiles.push_back(fd->profile());
+    }
+    render::Renderer r(1400, 700);
+    render::write_png(path, r.render(paper_fig2(profiles), render::Layout::PaperFig2));
+    return;
+  }
+  throw std::runtime_error("paper_figure: figure " + std::to_string(n) + " is not known; allowed are 1, 2");
+}
+
 #else
 namespace {
 [[noreturn]] void no_renderer() {
@@ -101,6 +121,7 @@ void RunPictures::movie_start(const std::string&, int, const std::string&) { no_
 void RunPictures::movie_frame(Run&) { no_renderer(); }
 int RunPictures::movie_stop() { no_renderer(); }
 bool RunPictures::recording() const { return false; }
+void RunPictures::paper_figure(int, Run&, const std::string&) { no_renderer(); }
 #endif
 
 }  // namespace adl::app

@@ -25,6 +25,9 @@ class RunPictures {
   void movie_start(const std::string& path, int fps, const std::string& layout);
   void movie_frame(Run& run);
   int movie_stop();  // frames written
+  // The paper's figure n (1: initial layer; 2: fd at t~ = 0, 3, 5, 10, 20) from the run's
+  // parameters, in its own layout and size (as `adlayer figures` draws it).
+  void paper_figure(int n, Run& run, const std::string& path);
   bool recording() const;
 
  private:

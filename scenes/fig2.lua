@@ -8,4 +8,6 @@ for _, t in ipairs({0, 3, 5, 10, 20}) do
   local d = diagnostics()
   print(string.format("t~ = %4g  rho_c~ = %.4f  B_c~ = %.4f  flux = %.6f", time(), d.rho_c, d.B_c, d.flux))
   write_profile()
+  frame()
 end
+print("wrote " .. paper_figure(2, "fig2.png"))
