@@ -4,8 +4,63 @@
 namespace adl {
 
 std::vector<ParamSpec> sph_param_specs() {
-  // using K = ParamKind;  (add this module's parameters here)
+  using K = ParamKind;
   return {
+      // --- two-fluid SPH (paper section 3) ------------------------------------------
+      {"sph_particles", "1", K::Integer, 1000, 24, 200000,
+       "total particle number N: N/2 neutrals and N/2 ions, boundary particles included", "sph"},
+      {"sph_drift", "1", K::Boolean, 1, 0, 1,
+       "ions drift through the neutrals (ambipolar diffusion); false: field frozen into the "
+       "neutrals (ideal MHD, the Lorentz force still acts)", "sph"},
+      {"sph_drift_formula", "1", K::Choice, 0, 0, 1,
+       "ion drift velocity: eq24 (density inside the operator, the paper's choice) or eq23 "
+       "(Hosking & Whitworth 2004)", "sph", {"eq24", "eq23"}},
+      {"sph_gradient_correction", "1", K::Boolean, 0, 0, 1,
+       "normalise the field gradient of the drift by the SPH estimate of dz/dz (exact for a "
+       "linear B^2, also at free edges); false: eqs. (23)-(24) as printed", "sph"},
+      {"sph_timestep", "1", K::Choice, 1, 0, 1,
+       "time step: paper = eq. (27) with the ion Alfven term; diffusion = eq. (27) without it "
+       "plus the explicit ambipolar limit h^2/2D and the neutral magnetosonic limit", "sph",
+       {"paper", "diffusion"}},
+      {"sph_courant", "1", K::Real, 0.8, 1e-3, 2.0, "Courant number C_cour of eq. (27)", "sph"},
+      {"sph_integrator", "1", K::Choice, 0, 0, 1,
+       "kdk: second order (leapfrog neutrals, Adams-Bashforth 2 ions); simple: the paper's "
+       "first-order scheme", "sph", {"kdk", "simple"}},
+      {"sph_eta", "1", K::Real, 1.2, 0.8, 3.0,
+       "smoothing length in mean particle spacings, h = eta m / rho", "sph"},
+      {"sph_h_tolerance", "1", K::Real, 1e-6, 1e-12, 1e-2,
+       "relative tolerance of the smoothing-length iteration", "sph"},
+      {"sph_av_alpha", "1", K::Real, 1.0, 0.0, 10.0,
+       "alpha of the neutral artificial viscosity (Monaghan 1992)", "sph"},
+      {"sph_av_beta", "1", K::Real, 2.0, 0.0, 20.0,
+       "beta of the neutral artificial viscosity (Monaghan 1992)", "sph"},
+      {"sph_ion_av_alpha", "1", K::Real, 1.0, 0.0, 10.0,
+       "alpha of the ion artificial viscosity Pi_ab in eqs. (23)-(24)", "sph"},
+      {"sph_ion_av_beta", "1", K::Real, 2.0, 0.0, 20.0,
+       "beta of the ion artificial viscosity Pi_ab in eqs. (23)-(24)", "sph"},
+      {"sph_neville_points", "1", K::Integer, 4, 1, 16,
+       "nearest ions used in the Neville interpolation of v_d at the neutrals", "sph"},
+      {"sph_placement", "1", K::Choice, 0, 0, 1,
+       "initial particles: equal_mass (the paper; the outermost particle sits near 3.4 z_inf "
+       "at N = 1000) or sqrt_density (spacing ~ rho^(-1/2), masses of eq. 20, resolves the "
+       "layer out to sph_cloud_edge)", "sph", {"equal_mass", "sqrt_density"}},
+      {"sph_cloud_edge", "z_inf", K::Real, 4.5, 1.0, 10.0,
+       "half thickness of the cloud in initial z / z_inf (paper: 4.5)", "sph"},
+      {"sph_boundary_depth", "h", K::Real, 4.0, 0.0, 10.0,
+       "depth of each boundary region in smoothing lengths (paper: 4 h)", "sph"},
+      {"sph_relax", "t_dyn", K::Real, 10.0, 0.0, 1000.0,
+       "damped relaxation of the initial layer (field frozen in) before t = 0, in dynamical "
+       "times a / (2 pi G sigma_inf); 0 starts from the particle layout of eq. (20) as is", "sph"},
+      {"sph_boundary_field", "1", K::Choice, 0, 0, 1,
+       "field of the boundary ions: constant = that of the outermost cloud ion (zero gradient); "
+       "alpha = B^2/rho of the outermost cloud ion kept, B ~ rho^(1/2) as in eqs. (20)-(21)",
+       "sph", {"constant", "alpha"}},
+      {"sph_min_dt_ratio", "1", K::Real, 1e-2, 0.0, 1.0,
+       "stop with a message when the time step falls below this fraction of the first step "
+       "(a collapsing layer); 0 never stops", "sph"},
+      {"sph_max_steps", "1", K::Integer, 20000000, 1, 1e9,
+       "a run that would need more steps stops with a message naming the limiting criterion",
+       "sph"},
   };
 }
 

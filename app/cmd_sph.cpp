@@ -1,0 +1,149 @@
+// adlayer sph: two-fluid SPH of the layer (paper section 3, Fig. 3).
+// Writes per output time DIR/sph_ions_t<T>.csv and DIR/sph_neutrals_t<T>.csv, then
+// DIR/sph_summary.csv and DIR/sph.h5 (the same data with units).
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "solver/io/csv.hpp"
+#include "solver/io/hdf5_file.hpp"
+#include "solver/sph/sph_solver.hpp"
+
+namespace {
+using namespace adl;
+
+struct Column {
+  const char* name;
+  const std::vector<double> sph::ParticleTable::*member;
+  const char* unit;
+  const char* description;
+};
+const Column kColumns[] = {
+    {"z_tilde", &sph::ParticleTable::z, "1 (tilde length, eq. 15)", "position"},
+    {"rho_tilde", &sph::ParticleTable::rho, "1 (tilde density)",
+     "neutral density (neutrals: summation; ions: interpolated at the ion)"},
+    {"B_tilde", &sph::ParticleTable::B, "1 (tilde field)",
+     "magnetic field (ions: frozen-in; neutrals: interpolated from the ions)"},
+    {"vd_tilde", &sph::ParticleTable::vd, "1 (tilde drift velocity)", "ion drift velocity"},
+    {"v_tilde", &sph::ParticleTable::v, "1 (tilde length per tilde time)", "particle velocity"},
+    {"mass", &sph::ParticleTable::mass, "sigma_inf", "particle mass per area"},
+    {"h", &sph::ParticleTable::h, "1 (tilde length)", "smoothing length"},
+    {"rho_i", &sph::ParticleTable::rho_i, "kg/m^3", "ion density, eq. (2)"},
+};
+
+void write_particles_csv(const std::string& path, const sph::ParticleTable& t, double t_tilde,
+                         double t_yr, long step) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f.precision(10);
+  f << "# t_tilde=" << t_tilde << " t_yr=" << t_yr << " step=" << step << "\n";
+  for (const Column& c : kColumns) f << c.name << ",";
+  f << "flag,id\n";
+  for (size_t k = 0; k < t.z.size(); ++k) {
+    for (const Column& c : kColumns) f << (t.*(c.member))[k] << ",";
+    f << t.flag[k] << "," << t.id[k] << "\n";
+  }
+  if (!f) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+void write_particles_h5(io::H5Writer& h5, const std::string& group, const sph::ParticleTable& t) {
+  h5.group(group);
+  for (const Column& c : kColumns) h5.dataset(group + "/" + c.name, t.*(c.member), c.unit, c.description);
+  h5.dataset_int(group + "/flag", t.flag, "0 cloud, 1 boundary, 2 bared, 3 envelope");
+  std::vector<int> id(t.id.begin(), t.id.end());
+  h5.dataset_int(group + "/id", id, "particle identity");
+}
+
+int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
+  app::RunOptions o = app::parse_run_options(args);
+  if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
+  if (o.render.wanted()) throw app::UsageError("adlayer sph writes data only; no drawing options");
+  app::prepare_out_dir(o.out_dir);
+  const TildeUnits u = o.params.tilde_units();
+  const auto wall0 = std::chrono::steady_clock::now();
+  sph::SphSolver solver(o.params);
+  std::printf("sph: N = %ld, %s, time step %s, integrator %s; relaxed the initial layer in %ld "
+              "steps\n", o.params.integer("sph_particles"),
+              o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
+              o.params.choice("sph_integrator").c_str(), solver.relax_steps());
+  struct Row {
+    double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
+        com, rho_c, B_c, wall;
+    std::string limiter;
+  };
+  std::vector<Row> rows;
+  io::H5Writer h5(o.out_dir + "/sph.h5");
+  h5.provenance(o.params, command_line);
+  h5.attribute("/provenance", "solver", std::string("sph"));
+  for (double t : o.times()) {
+    solver.advance_to(t);
+    const Diagnostics d = solver.diagnostics();
+    const double t_yr = t * u.time / si::yr;
+    const std::string label = io::time_label(t);
+    const sph::ParticleTable ions = solver.ion_table(), neutrals = solver.neutral_table();
+    write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
+    write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
+    const std::string g = "/snapshots/t_" + label;
+    h5.group(g);
+    h5.attribute(g, "t_tilde", t);
+    h5.attribute(g, "t_yr", t_yr);
+    h5.attribute(g, "step", double(d.steps));
+    h5.attribute(g, "limiter", d.limiter);
+    write_particles_h5(h5, g + "/ions", ions);
+    write_particles_h5(h5, g + "/neutrals", neutrals);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    rows.push_back({t, t_yr, double(d.steps), d.dt, d.get("neutral_mass"), d.get("flux"),
+                    d.get("flux_carried"), d.get("flux_escaped"), d.get("bared_events"),
+                    d.get("escaped"), d.get("envelope"), d.get("com_z"), d.get("rho_c"),
+                    d.get("B_c"), wall, d.limiter});
+    std::printf("sph: t~ = %-8g (%.4g yr)  steps = %ld  dt~ = %.3g (%s)  rho_c~ = %.5f  B_c~ = "
+                "%.5f  flux = %.7f  bared = %g  wall = %.1f s\n", t, t_yr, d.steps, d.dt,
+                d.limiter.c_str(), d.get("rho_c"), d.get("B_c"), d.get("flux"),
+                d.get("bared_events"), wall);
+  }
+  const char* names[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
+                         "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
+                         "com_z_tilde", "rho_c_tilde", "B_c_tilde", "wall_s"};
+  const std::string summary_path = o.out_dir + "/sph_summary.csv";
+  std::ofstream f(summary_path);
+  if (!f) throw std::runtime_error("cannot write '" + summary_path + "'");
+  f.precision(10);
+  for (const char* n : names) f << n << ",";
+  f << "limiter\n";
+  for (const Row& r : rows)
+    f << r.t << "," << r.t_yr << "," << r.steps << "," << r.dt << "," << r.mass << "," << r.flux
+      << "," << r.flux_carried << "," << r.flux_escaped << "," << r.bared << "," << r.escaped
+      << "," << r.envelope << "," << r.com << "," << r.rho_c << "," << r.B_c << "," << r.wall
+      << "," << r.limiter << "\n";
+  if (!f) throw std::runtime_error("error while writing '" + summary_path + "'");
+  const double Row::*cols[] = {&Row::t, &Row::t_yr, &Row::steps, &Row::dt, &Row::mass,
+                               &Row::flux, &Row::flux_carried, &Row::flux_escaped, &Row::bared,
+                               &Row::escaped, &Row::envelope, &Row::com, &Row::rho_c, &Row::B_c,
+                               &Row::wall};
+  h5.group("/summary");
+  for (size_t c = 0; c < sizeof(cols) / sizeof(cols[0]); ++c) {
+    std::vector<double> col;
+    for (const Row& r : rows) col.push_back(r.*(cols[c]));
+    h5.dataset(std::string("/summary/") + names[c], col, "tilde units (see name)", "summary column");
+  }
+  if (!solver.bared_events().empty()) {
+    h5.group("/bared_events");
+    std::vector<double> bt, bz;
+    std::vector<int> bid;
+    for (const auto& e : solver.bared_events()) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(int(e.id));
+    h5.dataset("/bared_events/t_tilde", bt, "1 (tilde time)", "time an ion was found bared");
+    h5.dataset("/bared_events/z_tilde", bz, "1 (tilde length)", "where");
+    h5.dataset_int("/bared_events/id", bid, "ion identity");
+  }
+  std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
+              o.out_dir.c_str());
+  return 0;
+}
+}  // namespace
+
+ADL_COMMAND("sph", "[--set NAME=VALUE]... --times T1,T2,... --out DIR",
+            "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)", run_sph);

@@ -1,0 +1,36 @@
+#pragma once
+// Boundary regions and bared ions (paper section 3).
+// The cloud spans -4.5 z_inf .. +4.5 z_inf; beyond each edge a boundary region of 4 h holds
+// boundary particles of both species. They take part in every neighbour sum (so the inner
+// particles near the edge have full neighbour sets) but their drift velocity, drag and
+// pressure accelerations are extrapolated linearly from the two outermost cloud particles on
+// their side. Ions that drift out of the neutrals ("bared": no neutral inside their
+// cross-species support) join the boundary treatment at the next step; each such event is
+// counted and recorded.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace adl::sph {
+
+// f at every non-cloud particle := linear extrapolation in z from the two outermost cloud
+// particles on the same side (z sorted). Needs at least two cloud particles on each side that
+// has non-cloud particles; returns false otherwise.
+bool extrapolate_from_cloud(const std::vector<double>& z, const std::vector<std::uint8_t>& flag,
+                            std::vector<double>& f);
+
+// Classifies the ions before the neighbour sums (z sorted, boundary ions skipped):
+//  - bared: no neutral at all within 2 h_cross -> flag Bared (its index is returned);
+//  - envelope: a cloud ion beyond the outermost cloud neutral on its side -> flag Envelope
+//    (it keeps its flux and is frozen into the boundary neutrals; counted in `envelope`).
+struct EdgeEvents {
+  std::vector<size_t> bared;
+  long envelope = 0;
+};
+EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
+                              const std::vector<double>& h_cross,
+                              const std::vector<double>& z_neutrals,
+                              const std::vector<std::uint8_t>& neutral_flag,
+                              std::vector<std::uint8_t>& ion_flag);
+
+}  // namespace adl::sph

@@ -1,0 +1,91 @@
+#include "solver/sph/particles.hpp"
+
+#include <algorithm>
+
+namespace adl::sph {
+namespace {
+
+void apply(std::vector<double>& a, const std::vector<size_t>& perm, std::vector<double>& s) {
+  s.resize(a.size());
+  for (size_t k = 0; k < perm.size(); ++k) s[k] = a[perm[k]];
+  a.swap(s);
+}
+template <class T>
+void apply_small(std::vector<T>& a, const std::vector<size_t>& perm) {
+  std::vector<T> s(a.size());
+  for (size_t k = 0; k < perm.size(); ++k) s[k] = a[perm[k]];
+  a.swap(s);
+}
+
+}  // namespace
+
+void Neutrals::resize(size_t n) {
+  for (auto* a : {&z, &v, &v_half, &mass, &h, &rho, &acc, &acc_pressure, &acc_drag, &acc_gravity, &sigma,
+                  &vd, &rho_i, &B})
+    a->assign(n, 0.0);
+  flag.assign(n, std::uint8_t(Flag::Cloud));
+  id.assign(n, 0);
+}
+
+void Neutrals::permute(const std::vector<size_t>& perm, std::vector<double>& s) {
+  for (auto* a : {&z, &v, &v_half, &mass, &h, &rho, &acc, &acc_pressure, &acc_drag, &acc_gravity, &sigma,
+                  &vd, &rho_i, &B})
+    apply(*a, perm, s);
+  apply_small(flag, perm);
+  apply_small(id, perm);
+}
+
+void Ions::resize(size_t n) {
+  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
+                  &rho_sum, &v_neutral, &vd})
+    a->assign(n, 0.0);
+  flag.assign(n, std::uint8_t(Flag::Cloud));
+  id.assign(n, 0);
+}
+
+void Ions::permute(const std::vector<size_t>& perm, std::vector<double>& s) {
+  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
+                  &rho_sum, &v_neutral, &vd})
+    apply(*a, perm, s);
+  apply_small(flag, perm);
+  apply_small(id, perm);
+}
+
+void Ions::keep_only(const std::vector<char>& keep) {
+  size_t w = 0;
+  for (size_t r = 0; r < z.size(); ++r) {
+    if (!keep[r]) continue;
+    if (w != r) {
+      for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
+                      &rho_sum, &v_neutral, &vd})
+        (*a)[w] = (*a)[r];
+      flag[w] = flag[r];
+      id[w] = id[r];
+    }
+    ++w;
+  }
+  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
+                  &rho_sum, &v_neutral, &vd})
+    a->resize(w);
+  flag.resize(w);
+  id.resize(w);
+}
+
+void Ions::padded(size_t below, size_t above, Ions& out) const {
+  const size_t n = z.size(), total = below + n + above;
+  const std::vector<double>* src[] = {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross,
+                                      &rho_n, &rho_i, &rho_sum, &v_neutral, &vd};
+  std::vector<double>* dst[] = {&out.z, &out.v, &out.v_prev, &out.mass, &out.h, &out.number,
+                                &out.flux, &out.B, &out.h_cross, &out.rho_n, &out.rho_i,
+                                &out.rho_sum, &out.v_neutral, &out.vd};
+  for (size_t f = 0; f < 14; ++f) {
+    dst[f]->assign(total, 0.0);
+    std::copy(src[f]->begin(), src[f]->end(), dst[f]->begin() + long(below));
+  }
+  out.flag.assign(total, std::uint8_t(Flag::Boundary));
+  std::copy(flag.begin(), flag.end(), out.flag.begin() + long(below));
+  out.id.assign(total, -1);
+  std::copy(id.begin(), id.end(), out.id.begin() + long(below));
+}
+
+}  // namespace adl::sph

@@ -1,0 +1,559 @@
+#include "solver/sph/sph_solver.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "solver/sph/boundaries.hpp"
+#include "solver/sph/density.hpp"
+#include "solver/sph/forces.hpp"
+#include "solver/sph/kernel.hpp"
+#include "solver/sph/neighbours.hpp"
+
+namespace adl::sph {
+namespace {
+
+constexpr double kG = 1.0;    // code units
+constexpr double kMu0 = 1.0;  // code units
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+SphConfig SphConfig::from(const Params& p) {
+  SphConfig c;
+  c.code = CodeUnits::paper();
+  c.tilde = p.tilde_units();
+  const CodeUnits& u = c.code;
+  c.particles = p.integer("sph_particles");
+  c.rho0 = p.real("rho0") / u.density;
+  c.sound_speed = p.real("sound_speed") / u.velocity;
+  c.alpha0 = p.real("alpha0");
+  c.gamma_ad = p.real("gamma_ad") / u.gamma_ad;
+  c.ion_c = p.real("ion_c") / std::sqrt(u.density);              // kg^1/2 m^-3/2 = density^1/2
+  c.ion_c_prime = p.real("ion_c_prime") / std::pow(u.density, 2.5);  // density^5/2
+  c.z_inf = c.sound_speed * std::sqrt((1.0 + c.alpha0) / (2.0 * si::pi * kG * c.rho0));
+  c.sigma_inf = c.rho0 * c.z_inf;  // int_0^inf rho0 sech^2(z/z_inf) dz
+  c.drift = p.boolean("sph_drift");
+  c.drift_formula = p.choice("sph_drift_formula") == "eq23" ? DriftFormula::Eq23
+                                                            : DriftFormula::Eq24;
+  c.timestep = p.choice("sph_timestep") == "paper" ? TimestepMode::Paper : TimestepMode::Diffusion;
+  c.integrator = p.choice("sph_integrator") == "simple" ? Integrator::Simple : Integrator::Kdk;
+  c.courant = p.real("sph_courant");
+  c.eta = p.real("sph_eta");
+  c.h_tolerance = p.real("sph_h_tolerance");
+  c.viscosity = {p.real("sph_av_alpha"), p.real("sph_av_beta")};
+  c.ion_viscosity = {p.real("sph_ion_av_alpha"), p.real("sph_ion_av_beta")};
+  c.neville_points = int(p.integer("sph_neville_points"));
+  c.cloud_edge = p.real("sph_cloud_edge");
+  c.boundary_depth = p.real("sph_boundary_depth");
+  c.max_steps = p.integer("sph_max_steps");
+  c.relax_dynamical_times = p.real("sph_relax");
+  c.boundary_field_alpha = p.choice("sph_boundary_field") == "alpha";
+  c.gradient_correction = p.boolean("sph_gradient_correction");
+  c.sqrt_density_placement = p.choice("sph_placement") == "sqrt_density";
+  c.min_dt_ratio = p.real("sph_min_dt_ratio");
+  return c;
+}
+
+SphSolver::SphSolver(const Params& params) : SphSolver(SphConfig::from(params)) {}
+
+SphSolver::SphSolver(const SphConfig& config) : cfg_(config) {
+  to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
+  set_up();
+  if (cfg_.relax_dynamical_times > 0.0) relax();
+  compute_state();
+  rho_c_first_ = central_density() * cfg_.code.density / cfg_.tilde.density;
+}
+
+// Initial state, eqs. (20)-(21): equal-mass neutrals placed by inverting the cumulative mass
+// sigma(z) = sigma_inf tanh(z / z_inf) between -edge and +edge; boundary particles continue
+// the outermost spacing for boundary_depth smoothing lengths beyond each side, each with the
+// mass rho(z) * spacing of eq. (20); ions at the same positions, B^2 = 2 alpha0 mu0 p =
+// 2 alpha0 a^2 rho (B^2/2mu0 = alpha0 p), rho the SPH density there.
+void SphSolver::set_up() {
+  const long per_species = cfg_.particles / 2;
+  const long per_side = long(std::ceil(cfg_.boundary_depth * cfg_.eta - 1e-9));
+  const long cloud = per_species - 2 * per_side;
+  if (cloud < 8)
+    throw std::runtime_error("sph: sph_particles = " + std::to_string(cfg_.particles) +
+                             " leaves " + std::to_string(cloud) +
+                             " cloud particles per species after the boundary regions; "
+                             "raise sph_particles or lower sph_boundary_depth");
+  const double sigma_edge = cfg_.sigma_inf * std::tanh(cfg_.cloud_edge);
+  const double m = 2.0 * sigma_edge / double(cloud);
+  std::vector<double> z(static_cast<size_t>(per_species));
+  std::vector<std::uint8_t> flag(z.size(), std::uint8_t(Flag::Cloud));
+  std::vector<double> cloud_mass(z.size(), m);
+  if (!cfg_.sqrt_density_placement) {
+    for (long k = 0; k < cloud; ++k) {
+      const double s = -sigma_edge + (double(k) + 0.5) * m;
+      z[size_t(per_side + k)] = cfg_.z_inf * std::atanh(s / cfg_.sigma_inf);
+    }
+  } else {
+    // spacing ~ rho^{-1/2}: uniform in the Gudermannian gd(x) = 2 atan(tanh(x/2)) = int sech,
+    // x = z / z_inf; each particle carries the exact eq. (20) mass of its cell
+    // sigma_inf [tanh(x_{k+1/2}) - tanh(x_{k-1/2})], cell edges midway in gd.
+    const double g_edge = 2.0 * std::atan(std::tanh(0.5 * cfg_.cloud_edge));
+    const double dg = 2.0 * g_edge / double(cloud);
+    const auto x_of = [](double g) { return 2.0 * std::atanh(std::tan(0.5 * g)); };
+    for (long k = 0; k < cloud; ++k) {
+      const double g = -g_edge + (double(k) + 0.5) * dg;
+      z[size_t(per_side + k)] = cfg_.z_inf * x_of(g);
+      cloud_mass[size_t(per_side + k)] =
+          cfg_.sigma_inf * (std::tanh(x_of(g + 0.5 * dg)) - std::tanh(x_of(g - 0.5 * dg)));
+    }
+  }
+  const double spacing = z[size_t(per_side + cloud - 1)] - z[size_t(per_side + cloud - 2)];
+  for (long j = 1; j <= per_side; ++j) {
+    z[size_t(per_side + cloud - 1 + j)] = z[size_t(per_side + cloud - 1)] + double(j) * spacing;
+    z[size_t(per_side - j)] = z[size_t(per_side)] - double(j) * spacing;
+    flag[size_t(per_side + cloud - 1 + j)] = flag[size_t(per_side - j)] =
+        std::uint8_t(Flag::Boundary);
+  }
+  n_.resize(z.size());
+  i_.resize(z.size());
+  for (size_t k = 0; k < z.size(); ++k) {
+    n_.z[k] = i_.z[k] = z[k];
+    // boundary particles carry the mass of eq. (20) over their spacing, so the density keeps
+    // falling beyond the edge (a constant-mass continuation would put a flat density there
+    // and the edge would fall in under gravity)
+    const double c = std::cosh(z[k] / cfg_.z_inf);
+    n_.mass[k] = is_cloud(flag[k]) ? cloud_mass[k] : cfg_.rho0 / (c * c) * spacing;
+    n_.flag[k] = i_.flag[k] = flag[k];
+    n_.id[k] = i_.id[k] = long(k);
+  }
+  for (size_t k = 0; k < z.size(); ++k) {  // first guess: eta times the local spacing
+    const size_t lo = k > 0 ? k - 1 : k, hi = k + 1 < z.size() ? k + 1 : k;
+    n_.h[k] = cfg_.eta * (z[hi] - z[lo]) / double(hi - lo);
+  }
+  density_and_smoothing_length(n_.z, n_.mass, n_.h, n_.rho, cfg_.eta, cfg_.h_tolerance);
+  rho_floor_ = 1e-8 * cfg_.rho0;
+  // ions: the field from the SPH density at the ion (discrete equilibrium of the layer)
+  i_.h = n_.h;
+  i_.flux.assign(z.size(), 1.0);
+  frozen_field(i_.z, i_.flux, i_.h, i_.number, i_.B, cfg_.eta, cfg_.h_tolerance);
+  const double a = cfg_.sound_speed;
+  for (size_t k = 0; k < z.size(); ++k) {
+    const double B = std::sqrt(2.0 * cfg_.alpha0 * kMu0) * a * std::sqrt(n_.rho[k]);
+    i_.flux[k] = B / i_.number[k];
+    i_.mass[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime) / i_.number[k];
+  }
+  // the boundary ions are rebuilt at every evaluation (rebuild_boundary_ions)
+  std::vector<char> keep(i_.size());
+  for (size_t k = 0; k < i_.size(); ++k) keep[k] = is_cloud(i_.flag[k]);
+  i_.keep_only(keep);
+  boundary_ions_per_side_ = size_t(per_side);
+}
+
+// Damped relaxation into the discrete magnetohydrostatic equilibrium before t = 0: the
+// particle layout of eq. (20) is an equilibrium of the continuum equations, but at the
+// edges, where the kernel spans an e-fold of the density, the SPH forces do not balance
+// (the outermost particles would fall in at a sizeable fraction of g). With the field
+// frozen into the neutrals (no drift) the neutrals move under all forces with their velocity
+// damped on one dynamical time a / (2 pi G sigma_inf), for relax_dynamical_times of them;
+// then velocities are reset and the clock starts. The interior moves by the discretisation
+// error only (measured in the tests).
+void SphSolver::relax() {
+  const bool drift_on = cfg_.drift;
+  cfg_.drift = false;
+  const double t_dyn = cfg_.sound_speed / (2.0 * si::pi * kG * cfg_.sigma_inf);
+  const double t_end = cfg_.relax_dynamical_times * t_dyn;
+  double t = 0.0;
+  compute_state();
+  while (t < t_end) {
+    // C <= 0.3: leapfrog needs omega dt < 2 for the shortest waves, omega ~ c_ms pi / spacing
+    const double dt = std::min(std::min(cfg_.courant, 0.3) * terms_.hydrodynamic(), t_end - t);
+    const double damp = std::exp(-dt / t_dyn);
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = (n_.v[k] + n_.acc[k] * dt) * damp;
+    drift(n_.z, n_.v, dt);
+    drift(i_.z, i_.v, dt);
+    compute_state();
+    t += dt;
+    ++relax_steps_;
+  }
+  std::fill(n_.v.begin(), n_.v.end(), 0.0);
+  std::fill(i_.v_prev.begin(), i_.v_prev.end(), 0.0);
+  cfg_.drift = drift_on;
+  bared_.clear();
+}
+
+void SphSolver::sort_species() {
+  if (sorting_permutation(n_.z, perm_)) n_.permute(perm_, scratch_);
+  if (sorting_permutation(i_.z, perm_)) i_.permute(perm_, scratch_);
+}
+
+// Boundary ions: boundary_ions_per_side_ particles (4 h deep) continuing the spacing of the
+// two outermost ions on each side, rebuilt at every evaluation after dropping the old ones
+// and the bared ions. They complete the neighbour sets of the edge ions; their field is set
+// by extrapolate_boundary_field, their drift linearly extrapolated (paper section 3); they
+// never move (the next evaluation rebuilds them).
+void SphSolver::rebuild_boundary_ions() {
+  std::vector<char>& keep = keep_;
+  keep.assign(i_.size(), 0);
+  for (size_t k = 0; k < i_.size(); ++k)
+    keep[k] = is_cloud(i_.flag[k]) || i_.flag[k] == std::uint8_t(Flag::Envelope);
+  i_.keep_only(keep);
+  if (i_.size() < 8) throw std::runtime_error("sph: fewer than 8 ions left in the layer");
+  const size_t nb = boundary_ions_per_side_;
+  i_.padded(nb, nb, padded_);
+  std::swap(i_, padded_);
+  const size_t lo = nb, hi = i_.size() - nb - 1;  // outermost cloud ions
+  const double d_lo = i_.z[lo + 1] - i_.z[lo], d_hi = i_.z[hi] - i_.z[hi - 1];
+  for (size_t j = 1; j <= nb; ++j) {
+    i_.z[lo - j] = i_.z[lo] - double(j) * d_lo;
+    i_.z[hi + j] = i_.z[hi] + double(j) * d_hi;
+    i_.h[lo - j] = i_.h[lo];
+    i_.h[hi + j] = i_.h[hi];
+  }
+}
+
+void SphSolver::extrapolate_boundary_field() {
+  // Zero-gradient extrapolation: a boundary ion carries the field of the outermost cloud ion
+  // on its side. It completes the edge ion's neighbour set without pushing it: the edge ion
+  // drifts under the gradient of its inner neighbours only. (Extrapolations that let the field
+  // fall beyond the edge, from the edge ions' own B or with B^2/rho kept, feed back on the
+  // spacing of the edge ions: an edge ion that moves out sees a steeper gradient and runs
+  // away, measured in docs/sph.md.)
+  const size_t nb = boundary_ions_per_side_;
+  const size_t lo = nb, hi = i_.size() - nb - 1;
+  const bool keep_alpha = cfg_.boundary_field_alpha;
+  for (size_t j = 1; j <= nb; ++j) {
+    for (const auto& [edge, k] : {std::pair<size_t, size_t>{lo, lo - j}, {hi, hi + j}}) {
+      // keep_alpha: B^2 / rho of the edge ion continued outward, B_g = B_e (rho_g / rho_e)^{1/2}
+      const double rho_edge = i_.rho_n[edge];
+      i_.B[k] = keep_alpha && rho_edge > 0.0 ? i_.B[edge] * std::sqrt(i_.rho_n[k] / rho_edge)
+                                             : i_.B[edge];
+    }
+  }
+}
+
+void SphSolver::compute_state() {
+  sort_species();
+  const double a = cfg_.sound_speed;
+  // neutrals: density by summation, adaptive h
+  const SmoothingIteration it = density_and_smoothing_length(n_.z, n_.mass, n_.h, n_.rho,
+                                                             cfg_.eta, cfg_.h_tolerance);
+  if (!it.converged)
+    throw std::runtime_error("sph: the neutral smoothing-length iteration did not converge (last "
+                             "relative change " + fmt(it.max_rel_change) + ")");
+  // ions: smoothing length for the neutral neighbours; bared ions before the sums
+  interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
+  // bared ions leave the layer (their flux is booked as escaped); envelope ions freeze in
+  const EdgeEvents ev = classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, i_.flag);
+  for (size_t k : ev.bared) {
+    bared_.push_back({time(), steps_, i_.id[k], i_.z[k] * cfg_.code.length / cfg_.tilde.length});
+    escaped_flux_ += i_.flux[k];
+    ++escaped_;
+  }
+  entered_envelope_ += ev.envelope;
+  rebuild_boundary_ions();
+  interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
+  // frozen-in field on the ions
+  frozen_field(i_.z, i_.flux, i_.h, i_.number, i_.B, cfg_.eta, cfg_.h_tolerance);
+  // neutral density at the ions, ion density eq. (2), ion masses eq. (22)
+  density_at(i_.z, i_.h_cross, n_.z, n_.mass, i_.rho_n);
+  for (size_t k = 0; k < i_.size(); ++k) {
+    i_.rho_n[k] = std::max(i_.rho_n[k], rho_floor_);
+    i_.rho_i[k] = ion_density(i_.rho_n[k], cfg_.ion_c, cfg_.ion_c_prime);
+  }
+  extrapolate_boundary_field();
+  for (size_t k = 0; k < i_.size(); ++k)  // boundary ions: volume 1/n like the cloud ions
+    if (!is_cloud(i_.flag[k])) i_.mass[k] = i_.rho_i[k] / i_.number[k];
+  update_ion_masses(i_.z, i_.h, i_.rho_i, i_.mass, i_.rho_sum);
+  // eq. (26) first term; drift eq. (24) or (23)
+  neutral_velocity_at(i_.z, i_.h_cross, n_.z, n_.mass, n_.rho, n_.v, i_.v_neutral);
+  DriftInputs din;
+  din.gamma_ad = cfg_.gamma_ad;
+  din.mu0 = kMu0;
+  din.formula = cfg_.drift_formula;
+  din.viscosity = cfg_.ion_viscosity;
+  din.signal_speed = a;
+  din.gradient_correction = cfg_.gradient_correction;
+  drift_velocity(i_.z, i_.h, i_.mass, i_.rho_i, i_.B, i_.v, i_.rho_n, din, i_.vd);
+  const bool ok_vd = extrapolate_from_cloud(i_.z, i_.flag, i_.vd);
+  const bool ok_vn = extrapolate_from_cloud(i_.z, i_.flag, i_.v_neutral);
+  if (!ok_vd || !ok_vn)
+    throw std::runtime_error("sph: fewer than two cloud ions left on one side of the layer; "
+                             "the boundary extrapolation has nothing to start from");
+  for (size_t k = 0; k < i_.size(); ++k)
+    i_.v[k] = i_.v_neutral[k] + (cfg_.drift && is_cloud(i_.flag[k]) ? i_.vd[k] : 0.0);  // (26)
+  // neutrals: drift by Neville interpolation from the nearest ions, drag, pressure, gravity
+  interpolate_from_nearest(n_.z, i_.z, i_.vd, cfg_.neville_points, n_.vd);
+  for (size_t k = 0; k < n_.size(); ++k) {
+    n_.rho_i[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime);
+    n_.acc_drag[k] = cfg_.gamma_ad * n_.rho_i[k] * n_.vd[k];  // a_drag = gamma rho_i v_d
+  }
+  pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
+  layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);
+  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure);
+  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag);
+  for (size_t k = 0; k < n_.size(); ++k)
+    n_.acc[k] = n_.acc_pressure[k] + n_.acc_drag[k] + n_.acc_gravity[k];
+  // time-step terms, eq. (27) (+ the diffusion-mode limits)
+  TimestepTerms t;
+  t.paper_mode = cfg_.timestep == TimestepMode::Paper;
+  for (size_t k = 0; k < n_.size(); ++k) {
+    const double h = n_.h[k];
+    if (n_.v[k] != 0.0) t.include(t.velocity, h / std::abs(n_.v[k]));
+    t.include(t.sound, h / a);
+  }
+  for (size_t k = 0; k < i_.size(); ++k) {
+    if (!is_cloud(i_.flag[k])) continue;
+    const double h = std::min(i_.h[k], i_.h_cross[k]);
+    const double B2 = i_.B[k] * i_.B[k];
+    if (i_.v[k] != 0.0) t.include(t.velocity, h / std::abs(i_.v[k]));
+    t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(a * a + B2 / (kMu0 * i_.rho_n[k])));
+    if (cfg_.timestep == TimestepMode::Paper) {
+      t.include(t.alfven_ion, h / std::sqrt(B2 / (kMu0 * i_.rho_i[k])));
+    } else {
+      if (cfg_.drift && B2 > 0.0) {
+        const double D = B2 / (kMu0 * cfg_.gamma_ad * i_.rho_i[k] * i_.rho_n[k]);
+        t.include(t.diffusion, h * h / (2.0 * D));
+      }
+    }
+  }
+  terms_ = t;
+  check_finite();
+}
+
+void SphSolver::check_finite() const {
+  for (size_t k = 0; k < n_.size(); ++k)
+    if (!std::isfinite(n_.z[k]) || !std::isfinite(n_.acc[k]) || !(n_.rho[k] > 0.0))
+      throw std::runtime_error("sph: neutral particle " + std::to_string(n_.id[k]) +
+                               " has a non-finite position, acceleration or density at step " +
+                               std::to_string(steps_));
+  for (size_t k = 0; k < i_.size(); ++k)
+    if (!std::isfinite(i_.z[k]) || !std::isfinite(i_.B[k]) || !std::isfinite(i_.v[k]))
+      throw std::runtime_error("sph: ion " + std::to_string(i_.id[k]) +
+                               " has a non-finite position, field or velocity at step " +
+                               std::to_string(steps_) + " (flag " +
+                               std::to_string(int(i_.flag[k])) + ")");
+}
+
+double SphSolver::step(double dt_max) {
+  std::string name;
+  double dt = cfg_.courant * terms_.smallest(&name);
+  limiter_ = name;
+  if (dt_max < dt) dt = dt_max, limiter_ = name + " (shortened to the output time)";
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
+  if (cfg_.integrator == Integrator::Kdk) {
+    // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
+    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
+    drift(n_.z, n_.v_half, dt);
+    drift_ab2(i_.z, i_.v, i_.v_prev, dt, dt_prev_);
+    i_.v_prev = i_.v;
+    // predicted full-step velocity for the velocity-dependent terms (viscosity, eq. 26)
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+    compute_state();  // sorts every array, v_half included
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+  } else {
+    kick(n_.v, n_.acc, dt);
+    drift(n_.z, n_.v, dt);
+    i_.v_prev = i_.v;
+    drift(i_.z, i_.v, dt);
+    compute_state();
+  }
+  t_ += dt;
+  dt_prev_ = dt;
+  ++steps_;
+  return dt;
+}
+
+void SphSolver::advance_to(double t_tilde) {
+  const double target = t_tilde / to_tilde_time_;
+  while (t_ < target * (1.0 - 1e-14)) {
+    if (steps_ >= cfg_.max_steps) {
+      std::string name;
+      terms_.smallest(&name);
+      throw std::runtime_error("sph: reached sph_max_steps = " + std::to_string(cfg_.max_steps) +
+                               " at t~ = " + fmt(time()) + "; the step is limited by " + name +
+                               " (sph_timestep=diffusion removes the ion Alfven limit)");
+    }
+    if (steps_ % 256 == 0) {  // predicted cost: stop early with the cause rather than grind
+      std::string name;
+      const double dt = cfg_.courant * terms_.smallest(&name);
+      const double needed = (target - t_) / dt;
+      if (double(steps_) + needed > 1.05 * double(cfg_.max_steps))
+        throw std::runtime_error("sph: reaching t~ = " + fmt(t_tilde) + " needs about " +
+                                 fmt(double(steps_) + needed) + " steps, more than sph_max_steps = " +
+                                 std::to_string(cfg_.max_steps) + "; the step is limited by " +
+                                 name + " (dt = " + fmt(dt * to_tilde_time_) + " t~)");
+    }
+    step(target - t_);
+    // a collapsing step is a failing run: stop with the cause instead of grinding on
+    std::string name;
+    const double dt_now = cfg_.courant * terms_.smallest(&name);
+    if (dt_first_ <= 0.0) dt_first_ = dt_now;
+    if (dt_now < cfg_.min_dt_ratio * dt_first_)
+      throw std::runtime_error(
+          "sph: the time step fell to " + fmt(dt_now * to_tilde_time_) + " t~, " +
+          fmt(dt_now / dt_first_) + " of the first step (sph_min_dt_ratio = " +
+          fmt(cfg_.min_dt_ratio) + "), limited by " + name + ", at t~ = " + fmt(time()) +
+          " after " + std::to_string(steps_) + " steps; central density " + fmt(rho_c_first_) +
+          " -> " + fmt(central_density() * cfg_.code.density / cfg_.tilde.density) +
+          " (tilde): the layer is collapsing from its edge (see docs/sph.md)");
+  }
+}
+
+double SphSolver::neutral_mass() const {
+  double s = 0.0;
+  for (double m : n_.mass) s += m;
+  return s;
+}
+
+double SphSolver::flux_integral() const {
+  double s = 0.0;
+  for (size_t b = 0; b < i_.size(); ++b)
+    if (i_.flag[b] != std::uint8_t(Flag::Boundary)) s += i_.mass[b] * i_.B[b] / i_.rho_i[b];
+  return s;
+}
+
+double SphSolver::flux_carried() const {
+  double s = 0.0;
+  for (double f : i_.flux) s += f;
+  return s;
+}
+
+double SphSolver::centre_of_mass() const {
+  double s = 0.0, m = 0.0;
+  for (size_t k = 0; k < n_.size(); ++k) s += n_.mass[k] * n_.z[k], m += n_.mass[k];
+  return s / m;
+}
+
+double SphSolver::central_density() const {
+  std::vector<double> x{0.0}, hx, out;
+  interpolate_smoothing_length(x, n_.z, n_.h, hx);
+  density_at(x, hx, n_.z, n_.mass, out);
+  return out[0];
+}
+
+double SphSolver::central_field() const {
+  std::vector<double> x{0.0}, out;
+  interpolate_from_nearest(x, i_.z, i_.B, std::max(2, cfg_.neville_points), out);
+  return out[0];
+}
+
+Profile SphSolver::profile() const {
+  const CodeUnits& c = cfg_.code;
+  const TildeUnits& u = cfg_.tilde;
+  Profile p;
+  p.t_tilde = time();
+  for (size_t k = 0; k < i_.size(); ++k) {
+    if (i_.flag[k] == std::uint8_t(Flag::Boundary) || i_.z[k] < 0.0) continue;
+    p.z.push_back(i_.z[k] * c.length / u.length);
+    p.rho.push_back(i_.rho_n[k] * c.density / u.density);
+    p.B.push_back(i_.B[k] * c.B / u.B);
+    p.vd.push_back(i_.vd[k] * c.velocity / u.vd);
+    p.v.push_back(i_.v_neutral[k] * c.velocity / u.velocity);
+  }
+  // sigma~ at the ions from the neutrals' cumulative surface density
+  std::vector<double> zn, sn;
+  for (size_t k = 0; k < n_.size(); ++k)
+    if (n_.z[k] >= 0.0) zn.push_back(n_.z[k] * c.length / u.length), sn.push_back(n_.sigma[k]);
+  for (double z : p.z) {
+    double s = 0.0;
+    if (!zn.empty()) {
+      const size_t j = size_t(std::lower_bound(zn.begin(), zn.end(), z) - zn.begin());
+      if (j == 0) s = sn.front() * z / zn.front();
+      else if (j >= zn.size()) s = sn.back();
+      else s = sn[j - 1] + (sn[j] - sn[j - 1]) * (z - zn[j - 1]) / (zn[j] - zn[j - 1]);
+    }
+    p.sigma.push_back(s / cfg_.sigma_inf);
+  }
+  return p;
+}
+
+Diagnostics SphSolver::diagnostics() const {
+  const CodeUnits& c = cfg_.code;
+  const TildeUnits& u = cfg_.tilde;
+  Diagnostics d;
+  d.steps = steps_;
+  d.dt = dt_prev_ * to_tilde_time_;
+  d.limiter = limiter_.empty() ? std::string("none yet") : limiter_;
+  long bared_now = 0;
+  for (auto f : i_.flag) bared_now += (f == std::uint8_t(Flag::Bared));
+  const double to_sigma = 1.0 / cfg_.sigma_inf;
+  const double flux_unit = c.B * c.length / (u.B * u.length);  // code flux -> B~ z~
+  d.values = {
+      {"neutral_mass", neutral_mass() * to_sigma},
+      {"flux", flux_integral() * flux_unit},
+      {"flux_carried", flux_carried() * flux_unit},
+      {"flux_escaped", escaped_flux_ * flux_unit},
+      {"bared", double(bared_now)},
+      {"bared_events", double(bared_.size())},
+      {"escaped", double(escaped_)},
+      {"envelope", double(entered_envelope_)},
+      {"com_z", centre_of_mass() * c.length / u.length},
+      {"rho_c", central_density() * c.density / u.density},
+      {"B_c", central_field() * c.B / u.B},
+      {"dt_velocity", cfg_.courant * terms_.velocity * to_tilde_time_},
+      {"dt_alfven_ion", cfg_.courant * terms_.alfven_ion * to_tilde_time_},
+      {"dt_sound", cfg_.courant * terms_.sound * to_tilde_time_},
+      {"dt_magnetosonic", cfg_.courant * terms_.magnetosonic * to_tilde_time_},
+      {"dt_diffusion", cfg_.courant * terms_.diffusion * to_tilde_time_},
+  };
+  return d;
+}
+
+namespace {
+ParticleTable make_table(size_t n) {
+  ParticleTable t;
+  for (auto* a : {&t.z, &t.rho, &t.B, &t.vd, &t.v, &t.mass, &t.h, &t.rho_i}) a->resize(n);
+  t.flag.resize(n);
+  t.id.resize(n);
+  return t;
+}
+}  // namespace
+
+ParticleTable SphSolver::neutral_table() const {
+  const CodeUnits& c = cfg_.code;
+  const TildeUnits& u = cfg_.tilde;
+  ParticleTable t = make_table(n_.size());
+  std::vector<double> B;
+  interpolate_from_nearest(n_.z, i_.z, i_.B, cfg_.neville_points, B);
+  for (size_t k = 0; k < n_.size(); ++k) {
+    t.z[k] = n_.z[k] * c.length / u.length;
+    t.rho[k] = n_.rho[k] * c.density / u.density;
+    t.B[k] = B[k] * c.B / u.B;
+    t.vd[k] = n_.vd[k] * c.velocity / u.vd;
+    t.v[k] = n_.v[k] * c.velocity / u.velocity;
+    t.mass[k] = n_.mass[k] / cfg_.sigma_inf;
+    t.h[k] = n_.h[k] * c.length / u.length;
+    t.rho_i[k] = n_.rho_i[k] * c.density;
+    t.flag[k] = int(n_.flag[k]);
+    t.id[k] = n_.id[k];
+  }
+  return t;
+}
+
+ParticleTable SphSolver::ion_table() const {
+  const CodeUnits& c = cfg_.code;
+  const TildeUnits& u = cfg_.tilde;
+  ParticleTable t = make_table(i_.size());
+  for (size_t k = 0; k < i_.size(); ++k) {
+    t.z[k] = i_.z[k] * c.length / u.length;
+    t.rho[k] = i_.rho_n[k] * c.density / u.density;
+    t.B[k] = i_.B[k] * c.B / u.B;
+    t.vd[k] = i_.vd[k] * c.velocity / u.vd;
+    t.v[k] = i_.v[k] * c.velocity / u.velocity;
+    t.mass[k] = i_.mass[k] / cfg_.sigma_inf;
+    t.h[k] = i_.h[k] * c.length / u.length;
+    t.rho_i[k] = i_.rho_i[k] * c.density;
+    t.flag[k] = int(i_.flag[k]);
+    t.id[k] = i_.id[k];
+  }
+  return t;
+}
+
+}  // namespace adl::sph

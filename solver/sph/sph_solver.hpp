@@ -1,0 +1,130 @@
+#pragma once
+// Two-fluid SPH of the self-gravitating magnetised layer (paper section 3, Fig. 3),
+// isothermal. Neutral and ion particles, N/2 each; code units inside ([l] = 200 AU,
+// [t] = 1e3 yr, G = mu0 = 1), tilde units (eq. 15) at the interface.
+// One evaluation of the state (compute_state):
+//   sort both species (neighbours.hpp) -> neutral density and h (density.hpp)
+//   -> ions' cross smoothing length, bared ions (boundaries.hpp) -> frozen-in B on the ions
+//   -> neutral density at the ions, rho_i by eq. (2), ion masses by eq. (22)
+//   -> neutral velocity at the ions and drift eq. (24)/(23) -> ion velocity eq. (26)
+//   -> drift at the neutrals (Neville), drag gamma rho_i v_d, pressure + viscosity,
+//      gravity eq. (25) -> boundary extrapolation -> time-step terms eq. (27).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/solver.hpp"
+#include "solver/sph/integrator.hpp"
+#include "solver/sph/ions.hpp"
+#include "solver/sph/particles.hpp"
+#include "solver/sph/timestep.hpp"
+#include "solver/units.hpp"
+
+namespace adl::sph {
+
+// Everything the solver needs, in code units, derived from the parameter table.
+struct SphConfig {
+  long particles = 1000;
+  double rho0 = 0, sound_speed = 0, alpha0 = 1, gamma_ad = 0, ion_c = 0, ion_c_prime = 0;
+  double z_inf = 0, sigma_inf = 0;  // code units
+  bool drift = true;
+  DriftFormula drift_formula = DriftFormula::Eq24;
+  TimestepMode timestep = TimestepMode::Diffusion;
+  Integrator integrator = Integrator::Kdk;
+  double courant = 0.8, eta = 1.2, h_tolerance = 1e-6;
+  Viscosity viscosity, ion_viscosity;
+  int neville_points = 4;
+  double cloud_edge = 4.5, boundary_depth = 4.0;
+  long max_steps = 20000000;
+  double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first
+  double relax_dynamical_times = 10.0;  // damped relaxation before t = 0
+  bool sqrt_density_placement = false;   // particle spacing ~ rho^{-1/2} (else equal mass)
+  bool gradient_correction = false;      // normalised field gradient in the drift
+  bool boundary_field_alpha = false;     // boundary-ion field: B^2/rho kept (else constant)
+  CodeUnits code{};
+  TildeUnits tilde{};
+  static SphConfig from(const Params& p);
+};
+
+// One species' particles in tilde units, for output and drawing.
+struct ParticleTable {
+  std::vector<double> z, rho, B, vd, v, mass, h;  // z~, rho~ (neutral), B~, v_d~, v~, sigma~, z~
+  std::vector<double> rho_i;                      // ion density, kg/m^3
+  std::vector<int> flag;                          // 0 cloud, 1 boundary, 2 bared
+  std::vector<long> id;
+};
+
+struct BaredEvent {
+  double t_tilde;
+  long step;
+  long id;
+  double z_tilde;
+};
+
+class SphSolver final : public Solver {
+ public:
+  explicit SphSolver(const Params& params);
+  explicit SphSolver(const SphConfig& config);
+  std::string name() const override { return "sph"; }
+  void advance_to(double t_tilde) override;
+  double time() const override { return t_ * to_tilde_time_; }
+  Profile profile() const override;  // cloud ions, z >= 0
+  Diagnostics diagnostics() const override;
+
+  // One step with the step size of the criteria (or dt_max if smaller); returns dt (code).
+  double step(double dt_max_code);
+
+  const Neutrals& neutrals() const { return n_; }
+  const Ions& ions() const { return i_; }
+  ParticleTable neutral_table() const;
+  ParticleTable ion_table() const;
+  const std::vector<BaredEvent>& bared_events() const { return bared_; }
+  long escaped() const { return escaped_; }
+  const TimestepTerms& timestep_terms() const { return terms_; }
+  const SphConfig& config() const { return cfg_; }
+  long steps() const { return steps_; }
+  long relax_steps() const { return relax_steps_; }
+  double time_code() const { return t_; }
+
+  // Conserved and watched quantities (code units).
+  double neutral_mass() const;
+  double flux_integral() const;   // sum_b m_b B_b / rho_i,b  (= int B dz over the ions)
+  double flux_carried() const;    // sum_b Phi_b (exact by construction)
+  double centre_of_mass() const;  // neutrals
+  double central_density() const;  // neutral, at z = 0
+  double central_field() const;    // ion B at z = 0
+
+ private:
+  void set_up();
+  void relax();
+  void compute_state();
+  void sort_species();
+  void rebuild_boundary_ions();
+  void extrapolate_boundary_field();
+  void check_finite() const;
+
+  SphConfig cfg_;
+  Neutrals n_;
+  Ions i_;
+  double t_ = 0.0, dt_prev_ = 0.0;
+  long steps_ = 0;
+  long relax_steps_ = 0;
+  double dt_first_ = 0.0, rho_c_first_ = 0.0;
+  double to_tilde_time_ = 1.0;
+  TimestepTerms terms_;
+  std::string limiter_;
+  std::vector<BaredEvent> bared_;
+  long escaped_ = 0;
+  long entered_envelope_ = 0;
+  double escaped_flux_ = 0.0;
+  double rho_floor_ = 0.0;
+  // work space, allocated once
+  std::vector<size_t> perm_;
+  std::vector<char> keep_;
+  Ions padded_;
+  size_t boundary_ions_per_side_ = 0;
+  std::vector<double> scratch_;
+};
+
+}  // namespace adl::sph

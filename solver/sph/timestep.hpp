@@ -1,0 +1,36 @@
+#pragma once
+// Time step, eq. (27): dt = C_cour min over particles of [h/|v|, h/v_A,ion, h/a], each term
+// kept so that the limiting one is known.
+//  - paper: eq. (27) as printed, with the ion Alfven speed v_A = B / sqrt(mu0 rho_i). For the
+//    paper's case it forces ~4.9e6 steps to t~ = 1 at N = 1000 (physics.md).
+//  - diffusion: eq. (27) without the ion Alfven term (the ions carry no inertia, so that term
+//    guards only the explicit diffusion of B), plus the explicit limit of the ambipolar
+//    diffusion dt <= C h^2 / (2 D), D = B^2 / (mu0 gamma_AD rho_i rho_n), and h/c_ms with
+//    the neutral magnetosonic speed c_ms = sqrt(a^2 + B^2/(mu0 rho_n)) (the neutrals carry the
+//    Lorentz force through the drag).
+#include <cstddef>
+#include <limits>
+#include <string>
+
+namespace adl::sph {
+
+enum class TimestepMode { Paper, Diffusion };
+
+struct TimestepTerms {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double velocity = kInf;      // h / |v|          (neutrals and ions)
+  double alfven_ion = kInf;    // h / v_A,ion      (paper mode)
+  double sound = kInf;         // h / a            (neutrals)
+  double magnetosonic = kInf;  // h / c_ms         (diffusion mode)
+  double diffusion = kInf;     // h^2 / (2 D)      (diffusion mode)
+  bool paper_mode = false;     // magnetosonic is reported but limits only in diffusion mode
+  // the smallest term and its name
+  double smallest(std::string* name) const;
+  // hydrodynamic limit (velocity, sound, magnetosonic) used by the initial relaxation
+  double hydrodynamic() const;
+  void include(double& term, double value) {
+    if (value < term) term = value;
+  }
+};
+
+}  // namespace adl::sph
