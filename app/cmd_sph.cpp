@@ -8,6 +8,12 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/run.hpp"
+
+#ifdef ADL_HAVE_RENDER
+#include "app/frames.hpp"
+#include "app/run_frames.hpp"
+#endif
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/sph/sph_solver.hpp"
@@ -60,7 +66,6 @@ void write_particles_h5(io::H5Writer& h5, const std::string& group, const sph::P
 int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
   app::RunOptions o = app::parse_run_options(args);
   if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
-  if (o.render.wanted()) throw app::UsageError("adlayer sph writes data only; no drawing options");
   app::prepare_out_dir(o.out_dir);
   const TildeUnits u = o.params.tilde_units();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -69,6 +74,27 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
               "steps\n", o.params.integer("sph_particles"),
               o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
               o.params.choice("sph_integrator").c_str(), solver.relax_steps());
+#ifdef ADL_HAVE_RENDER
+  // Frames: per output time, or every --frame-every steps (from the per-step hook), with the
+  // quasi-static fd solution at the same time as the reference line.
+  app::PictureOutput pictures(o.render, "sph");
+  const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
+  const Profile initial = solver.profile();
+  const Diagnostics first = solver.diagnostics();
+  app::ParticleTrails trails;
+  std::vector<std::string> log;
+  auto draw = [&] {
+    reference->advance_to(solver.time());
+    pictures.add(app::sph_frame(solver, o.params, u, o.render.physical_units,
+                                {{"fd (quasi-static)", reference->profile()}}, initial, first, log,
+                                &trails));
+  };
+  long steps_seen = 0;
+  if (pictures.wanted() && o.render.frame_every > 0)
+    solver.set_progress_hook([&](double) {
+      if (++steps_seen % o.render.frame_every == 0) draw();
+    });
+#endif
   struct Row {
     double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
         com, rho_c, B_c, wall;
@@ -104,6 +130,13 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
                 "%.5f  flux = %.7f  bared = %g  wall = %.1f s\n", t, t_yr, d.steps, d.dt,
                 d.limiter.c_str(), d.get("rho_c"), d.get("B_c"), d.get("flux"),
                 d.get("bared_events"), wall);
+#ifdef ADL_HAVE_RENDER
+    char line[160];
+    std::snprintf(line, sizeof line, "t~ = %g: %ld steps, B_c~ = %.5f, bared %g", t, d.steps,
+                  d.get("B_c"), d.get("bared_events"));
+    log.push_back(line);
+    if (pictures.wanted() && o.render.frame_every == 0) draw();
+#endif
   }
   const char* names[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
                          "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
@@ -141,9 +174,15 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   }
   std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
               o.out_dir.c_str());
+#ifdef ADL_HAVE_RENDER
+  solver.set_progress_hook(nullptr);
+  pictures.finish();
+#endif
   return 0;
 }
 }  // namespace
 
-ADL_COMMAND("sph", "[--set NAME=VALUE]... --times T1,T2,... --out DIR",
+ADL_COMMAND("sph",
+            "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--frame-every K] "
+            "[--png FILE] [--movie FILE.mp4] [--fps N] [--layout NAME] [--size WxH] [--units U]",
             "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)", run_sph);

@@ -141,11 +141,11 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   return lines;
 }
 
-render::FrameData solver_frame(const std::string& solver, const Params& params, bool physical,
+render::FrameData solver_frame(const std::string& solver, const Params& params,
+                               const TildeUnits& u, bool physical,
                                const Profile& initial, const Profile& now, const Diagnostics& d,
                                const Diagnostics& first, const std::vector<std::string>& log,
                                const std::vector<ProfileCurve>& references) {
-  const TildeUnits u = params.tilde_units();
   const PlotUnits units{physical, u};
   std::vector<ProfileCurve> curves = {
       {solver + "  t̃ = " + short_number(now.t_tilde), &now, render::palette::blue}};

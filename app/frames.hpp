@@ -58,7 +58,10 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
 
 // The frame of a profile solver (fd, grid): B, rho and v_d now over the initial state
 // (dashed), any reference profiles as further lines, the heads-up facts and the log.
-render::FrameData solver_frame(const std::string& solver, const Params& params, bool physical,
+// `units` converts t~ to years and the axes to physical units: the units of the solver's
+// clock (app::Run::clock_units()), which a mid-run parameter change does not alter.
+render::FrameData solver_frame(const std::string& solver, const Params& params,
+                               const TildeUnits& units, bool physical,
                                const Profile& initial, const Profile& now, const Diagnostics& d,
                                const Diagnostics& first, const std::vector<std::string>& log,
                                const std::vector<ProfileCurve>& references = {});

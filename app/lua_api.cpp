@@ -73,11 +73,11 @@ struct LuaSession::Access {
                         ") must be a string");
     return lua_tostring(L, i);
   }
-  static double time_arg(lua_State* L, int i, const char* fn, const Params& p) {
+  static double time_arg(lua_State* L, int i, const char* fn) {
     if (lua_type(L, i) == LUA_TNUMBER) return lua_tonumber(L, i);
     if (lua_type(L, i) == LUA_TSTRING) {
       try {
-        return parse_time(lua_tostring(L, i), p.tilde_units());
+        return parse_time(lua_tostring(L, i), self(L).run().clock_units());
       } catch (const std::exception& e) {
         throw ScriptError(std::string(fn) + ": " + e.what());
       }
@@ -149,7 +149,7 @@ struct LuaSession::Access {
       switch (lua_type(L, 2)) {
         case LUA_TNUMBER: {
           char buf[64];
-          std::snprintf(buf, sizeof buf, "%.17g", lua_tonumber(L, 2));
+          std::snprintf(buf, sizeof buf, "%.15g", lua_tonumber(L, 2));
           value = buf;
           break;
         }
@@ -218,14 +218,14 @@ struct LuaSession::Access {
   static int time_yr(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      lua_pushnumber(L, r.time() * r.params().tilde_units().time / si::yr);
+      lua_pushnumber(L, r.time() * r.clock_units().time / si::yr);
       return 1;
     });
   }
   static int advance(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double dt = time_arg(L, 1, "advance", r.params());
+      const double dt = time_arg(L, 1, "advance");
       if (dt < 0) throw ScriptError("advance: dt must be >= 0");
       check_time(L, r.time() + dt);
       r.advance_to(r.time() + dt);
@@ -235,7 +235,7 @@ struct LuaSession::Access {
   static int advance_to(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double t = time_arg(L, 1, "advance_to", r.params());
+      const double t = time_arg(L, 1, "advance_to");
       check_time(L, t);
       r.advance_to(t);
       return 0;
@@ -245,8 +245,8 @@ struct LuaSession::Access {
     return guarded(L, [&] {
       Run& r = self(L).run();
       if (lua_type(L, 1) != LUA_TFUNCTION) throw ScriptError("advance_until: argument 1 must be a function");
-      const double t_max = time_arg(L, 2, "advance_until", r.params());
-      const double check = time_arg(L, 3, "advance_until", r.params());
+      const double t_max = time_arg(L, 2, "advance_until");
+      const double check = time_arg(L, 3, "advance_until");
       if (!(check > 0)) throw ScriptError("advance_until: check_every must be > 0");
       check_time(L, t_max);
       lua_pushvalue(L, 1);
@@ -272,7 +272,7 @@ struct LuaSession::Access {
   static int every(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double interval = time_arg(L, 1, "every", r.params());
+      const double interval = time_arg(L, 1, "every");
       if (lua_type(L, 2) != LUA_TFUNCTION) throw ScriptError("every: argument 2 must be a function");
       lua_pushvalue(L, 2);
       const int ref = luaL_ref(L, LUA_REGISTRYINDEX);

@@ -60,7 +60,7 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
     log.push_back(line);
 #ifdef ADL_HAVE_RENDER
     if (pictures.wanted())
-      pictures.add(solver_frame(c.solver, o.params, o.render.physical_units, initial, p, d, first, log));
+      pictures.add(solver_frame(c.solver, o.params, u, o.render.physical_units, initial, p, d, first, log));
 #endif
     profiles.push_back(p);
   }

@@ -8,10 +8,11 @@
 #include "solver/fd/fd_solver.hpp"
 #include "solver/fd/fd_thermal.hpp"
 #include "solver/grid/grid_solver.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 namespace adl::app {
 
-std::vector<std::string> solver_names() { return {"fd", "grid"}; }
+std::vector<std::string> solver_names() { return {"fd", "grid", "sph"}; }
 
 std::unique_ptr<Solver> make_solver(const std::string& name, const Params& params) {
   if (name == "fd") {
@@ -19,6 +20,7 @@ std::unique_ptr<Solver> make_solver(const std::string& name, const Params& param
     return std::make_unique<FdSolver>(FdConfig::from(params));
   }
   if (name == "grid") return std::make_unique<GridSolver>(GridConfig::from(params));
+  if (name == "sph") return std::make_unique<sph::SphSolver>(params);
   std::string known;
   for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::runtime_error("unknown solver '" + name + "'; known solvers: " + known);
@@ -70,6 +72,7 @@ void Run::use_solver(const std::string& name) {
 }
 
 void Run::remember_start() {
+  clock_units_ = params_.tilde_units();
   initial_profile_ = solver_->profile();
   first_diagnostics_ = solver_->diagnostics();
 }

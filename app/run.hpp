@@ -37,6 +37,9 @@ class Run {
   std::vector<Solver*> references();
 
   double time() const;  // t~ (0 before a solver is chosen)
+  // The units of the solver's t~ clock: those of the parameters when it started, so that a
+  // mid-run change of gamma_ad or ion_c changes the physics, not the meaning of t~ or years.
+  TildeUnits clock_units() const { return solver_ ? clock_units_ : params_.tilde_units(); }
   // The main solver's state when it started (or was restored): drawn under the current one.
   const Profile& initial_profile() const { return initial_profile_; }
   const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
@@ -70,6 +73,7 @@ class Run {
   std::string scene_;
   std::unique_ptr<Solver> solver_;
   Profile initial_profile_;
+  TildeUnits clock_units_{};
   Diagnostics first_diagnostics_;
   void remember_start();
   std::vector<std::unique_ptr<Solver>> references_;

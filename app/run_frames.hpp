@@ -12,7 +12,27 @@
 #include "render/output.hpp"
 #endif
 
-namespace adl::app {
+namespace adl {
+namespace sph {
+class SphSolver;
+}
+
+namespace app {
+
+#ifdef ADL_HAVE_RENDER
+class ParticleTrails;
+// The SPH frame: ion values as points over the reference profiles (lines), the particle
+// strip (neutrals, ions; boundary particles hollow, bared and envelope ions highlighted with
+// trails), the heads-up facts with the live error against the first reference, the log.
+render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const TildeUnits& units,
+                            bool physical,
+                            const std::vector<std::pair<std::string, Profile>>& references,
+                            const Profile& initial, const Diagnostics& first,
+                            const std::vector<std::string>& log, ParticleTrails* ion_trails);
+// Paper Fig. 3: SPH B(z) at t = 0 and t (points) with the fd solution at both times (lines).
+render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Profile& fd0,
+                             const Profile& fd1, const Params& params);
+#endif
 
 class RunPictures {
  public:
@@ -25,14 +45,19 @@ class RunPictures {
   void movie_start(const std::string& path, int fps, const std::string& layout);
   void movie_frame(Run& run);
   int movie_stop();  // frames written
-  // The paper's figure n (1: initial layer; 2: fd at t~ = 0, 3, 5, 10, 20) from the run's
+  // The paper's figure n (1: initial layer; 2: fd at t~ = 0, 3, 5, 10, 20; 3: sph and fd B(z)
+  // at t = 0 and 5.65e4 yr) from the run's
   // parameters, in its own layout and size (as `adlayer figures` draws it).
   void paper_figure(int n, Run& run, const std::string& path);
   bool recording() const;
+#ifdef ADL_HAVE_RENDER
+  // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
+  // view shows it too).
+  render::FrameData build(Run& run);
+#endif
 
  private:
 #ifdef ADL_HAVE_RENDER
-  render::FrameData build(Run& run) const;
   render::Renderer& renderer();
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
@@ -40,6 +65,10 @@ class RunPictures {
 #endif
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
+#ifdef ADL_HAVE_RENDER
+  std::unique_ptr<ParticleTrails> trails_;
+#endif
 };
 
-}  // namespace adl::app
+}  // namespace app
+}  // namespace adl

@@ -71,6 +71,14 @@ class SphSolver final : public Solver {
   double time() const override { return t_ * to_tilde_time_; }
   Profile profile() const override;  // cloud ions, z >= 0
   Diagnostics diagnostics() const override;
+  // Every particle array (derived fields included) and the counters: a restart continues
+  // bit for bit without recomputing anything.
+  SolverState snapshot() const override;
+  void restore(const SolverState& state) override;
+  // Mid-run: gamma_ad, ion_c, ion_c_prime (the ionisation), sph_courant, the drift and
+  // viscosity switches; the rest (particle number, alpha0, ...) acts on restart.
+  std::vector<std::string> update_parameters(const Params& params,
+                                             const std::vector<std::string>& changed) override;
 
   // One step with the step size of the criteria (or dt_max if smaller); returns dt (code).
   double step(double dt_max_code);

@@ -125,3 +125,24 @@ TEST(CliGrid, DrawsItsLastFrameThroughTheSharedRunner) {
   EXPECT_TRUE(fs::exists(out / "grid_t0.1.csv"));
   EXPECT_TRUE(fs::exists(out / "grid_summary.csv"));
 }
+
+TEST(CliSph, FramesPerOutputTimeAndEveryKSteps) {
+  const fs::path out = temp_dir("sph_frames");
+  Result r = run("sph --set sph_particles=200 --times 0.02,0.04 --out " + out.string() +
+                 " --frames " + (out / "f").string() + " --layout full");
+  ASSERT_EQ(r.code, 0) << r.output;
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(out / "f")) n += e.path().extension() == ".png";
+  EXPECT_EQ(n, 2u);
+  const fs::path out2 = temp_dir("sph_every");
+  r = run("sph --set sph_particles=200 --times 0.04 --out " + out2.string() + " --frames " +
+          (out2 / "f").string() + " --frame-every 25");
+  ASSERT_EQ(r.code, 0) << r.output;
+  // "sph: t~ = 0.04 ... steps = N ..." (the summary's limiter column is text)
+  const size_t at = r.output.find("steps = ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const long steps = std::stol(r.output.substr(at + 8));
+  n = 0;
+  for (const auto& e : fs::directory_iterator(out2 / "f")) n += e.path().extension() == ".png";
+  EXPECT_EQ(long(n), steps / 25) << steps << " steps";
+}
