@@ -165,6 +165,11 @@ FrameGeometry Renderer::geometry(const FrameData& frame, Layout layout) const {
 }
 
 const Image& Renderer::render(const FrameData& frame, Layout layout) {
+  return render(frame, layout, PointerInput{}, nullptr);
+}
+
+const Image& Renderer::render(const FrameData& frame, Layout layout, const PointerInput& pointer,
+                              const std::function<void()>& controls) {
   context_.make_current();
   ImGui::SetCurrentContext(imgui_);
   const FrameGeometry g = geometry(frame, layout);
@@ -173,6 +178,9 @@ const Image& Renderer::render(const FrameData& frame, Layout layout) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(float(width()), float(height()));
   io.DeltaTime = 1.0f / 60.0f;  // fixed: nothing in the frame depends on the clock
+  io.MousePos = ImVec2(pointer.x, pointer.y);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = pointer.buttons[b];
+  io.MouseWheel = pointer.wheel;
   ImGui_ImplOpenGL2_NewFrame();
   ImGui::NewFrame();
   std::vector<SolidFill> fills;
@@ -199,6 +207,7 @@ const Image& Renderer::render(const FrameData& frame, Layout layout) {
   }
   if (g.hud.width() > 0) draw_hud_panel("hud", frame.hud_title, frame.hud, g.hud, f, theme, fills);
   if (g.log.width() > 0) draw_log_panel("log", frame.log, g.log, f, theme, fills);
+  if (controls) controls();
   ImGui::Render();
 
   glViewport(0, 0, width(), height());

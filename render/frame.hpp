@@ -8,6 +8,8 @@
 //   paper-fig3   the first panel alone (paper Fig. 3)
 // Everything (plots, text, heads-up) is one Dear ImGui frame rendered by the OpenGL2
 // backend into an OSMesa buffer: the same input gives byte-identical pixels.
+#include <cfloat>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +39,14 @@ struct FrameGeometry {
   Rect hud, log;                       // zero-sized when the layout has none
 };
 
+// The pointer as Dear ImGui sees it, in frame pixels (window mode). The default, no
+// pointer and no button, is what every headless frame gets.
+struct PointerInput {
+  float x = -FLT_MAX, y = -FLT_MAX;
+  bool buttons[3] = {false, false, false};  // left, right, middle
+  float wheel = 0;                          // vertical scroll, in lines
+};
+
 struct RendererOptions {
   std::string font_path;  // empty: DejaVu Sans of fonts-dejavu-core
 };
@@ -53,6 +63,10 @@ class Renderer {
   int height() const { return context_.height(); }
   // Draws the frame and returns its pixels (valid until the next render).
   const Image& render(const FrameData& frame, Layout layout);
+  // The same, with the pointer given and `controls` (Dear ImGui calls, interactive
+  // widgets) run after the frame's panels, so they are drawn on top (window mode).
+  const Image& render(const FrameData& frame, Layout layout, const PointerInput& pointer,
+                      const std::function<void()>& controls);
   // Geometry of a frame in a layout, as render() lays it out.
   FrameGeometry geometry(const FrameData& frame, Layout layout) const;
 
