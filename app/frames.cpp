@@ -159,6 +159,31 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
   f.hud_title = solver + " state";
   f.hud = hud_lines(now.t_tilde, d, first, params);
   f.log = log;
+  // With the energy equation: the temperature, the isobarically unstable stretches shaded
+  // (Field 1965 criterion evaluated at every point).
+  if (const auto* T = now.field("T_K")) {
+    const auto* unstable = now.field("unstable");
+    Panel p;
+    p.title = "temperature";
+    p.x.title = units.z_title();
+    p.y.title = "T (K)";
+    p.x.min = 0;
+    p.x.max = f.panels.empty() ? units.z(now.z.back()) : f.panels.front().x.max;
+    Series line{solver + "  t̃ = " + short_number(now.t_tilde), SeriesStyle::Line,
+                render::palette::vermillion, 2.0f, {}, {}, {}};
+    for (size_t i = 0; i < now.size(); ++i) line.x.push_back(units.z(now.z[i])), line.y.push_back((*T)[i]);
+    p.series = {line};
+    if (unstable) {
+      for (size_t i = 0; i < now.size(); ++i) {
+        if ((*unstable)[i] < 0.5) continue;
+        const size_t start = i;
+        while (i + 1 < now.size() && (*unstable)[i + 1] > 0.5) ++i;
+        p.shaded.push_back({units.z(now.z[start]), units.z(now.z[i])});
+      }
+      p.shaded_label = "isobarically unstable";
+    }
+    f.panels.push_back(p);
+  }
   return f;
 }
 
