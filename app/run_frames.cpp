@@ -19,7 +19,7 @@ std::string error_line(const Profile& now, const Profile& ref, double alpha0) {
   NormWindow w;
   w.z_max = 4.5 * (1.0 + alpha0);
   const ErrorNorms n = error_norms(now.z, now.B, ref.z, ref.B, w);
-  return "L1 " + short_number(n.L1, 3) + "  L1_rel " + short_number(n.L1_rel, 3) + "  Linf " +
+  return "L_1 " + short_number(n.L1, 3) + "  L_{1,rel} " + short_number(n.L1_rel, 3) + "  L_∞ " +
          short_number(n.Linf, 3);
 }
 
@@ -108,6 +108,11 @@ render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Pro
               series(sph0, render::SeriesStyle::Points, render::palette::blue, "sph  t = 0"),
               series(sph1, render::SeriesStyle::Points, render::palette::vermillion, "sph  t = " + t1)};
   p.notes = {"B vs fd at t = " + t1 + ":", error_line(sph1, fd1, params.real("alpha0"))};
+  double top = 0.0;
+  for (const auto& sr : p.series)
+    for (double y : sr.y) top = std::max(top, y);
+  p.y.min = 0.0;
+  p.y.max = 1.08 * top;
   render::FrameData f;
   f.title = "Fig. 3  (N = " + std::to_string(params.integer("sph_particles")) + ")";
   f.panels = {p};
