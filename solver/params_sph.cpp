@@ -9,6 +9,9 @@ std::vector<ParamSpec> sph_param_specs() {
       // --- two-fluid SPH (paper section 3) ------------------------------------------
       {"sph_particles", "1", K::Integer, 1000, 24, 200000,
        "total particle number N: N/2 neutrals and N/2 ions, boundary particles included", "sph"},
+      {"sph_gravity", "1", K::Boolean, 1, 0, 1,
+       "self-gravity of the layer, eq. (25), on the neutrals (off: pressure, drag and drift only)",
+       "sph"},
       {"sph_drift", "1", K::Boolean, 1, 0, 1,
        "ions drift through the neutrals (ambipolar diffusion); false: field frozen into the "
        "neutrals (ideal MHD, the Lorentz force still acts)", "sph"},

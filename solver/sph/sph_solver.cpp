@@ -44,6 +44,7 @@ SphConfig SphConfig::from(const Params& p) {
   c.z_inf = c.sound_speed * std::sqrt((1.0 + c.alpha0) / (2.0 * si::pi * kG * c.rho0));
   c.sigma_inf = c.rho0 * c.z_inf;  // int_0^inf rho0 sech^2(z/z_inf) dz
   c.drift = p.boolean("sph_drift");
+  c.gravity = p.boolean("sph_gravity");
   c.drift_formula = p.choice("sph_drift_formula") == "eq23" ? DriftFormula::Eq23
                                                             : DriftFormula::Eq24;
   c.timestep = p.choice("sph_timestep") == "paper" ? TimestepMode::Paper : TimestepMode::Diffusion;
@@ -294,7 +295,8 @@ void SphSolver::compute_state() {
     n_.acc_drag[k] = cfg_.gamma_ad * n_.rho_i[k] * n_.vd[k];  // a_drag = gamma rho_i v_d
   }
   pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
-  layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);
+  layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);  // sigma also for the outputs
+  if (!cfg_.gravity) std::fill(n_.acc_gravity.begin(), n_.acc_gravity.end(), 0.0);
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure);
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag);
   for (size_t k = 0; k < n_.size(); ++k)
@@ -674,6 +676,7 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
     else if (name == "ion_c_prime") cfg_.ion_c_prime = fresh.ion_c_prime;
     else if (name == "sph_courant") cfg_.courant = fresh.courant;
     else if (name == "sph_drift") cfg_.drift = fresh.drift;
+    else if (name == "sph_gravity") cfg_.gravity = fresh.gravity;
     else if (name == "sph_drift_formula") cfg_.drift_formula = fresh.drift_formula;
     else if (name == "sph_av_alpha" || name == "sph_av_beta") cfg_.viscosity = fresh.viscosity;
     else if (name == "sph_ion_av_alpha" || name == "sph_ion_av_beta") cfg_.ion_viscosity = fresh.ion_viscosity;

@@ -29,6 +29,7 @@ struct SphConfig {
   double rho0 = 0, sound_speed = 0, alpha0 = 1, gamma_ad = 0, ion_c = 0, ion_c_prime = 0;
   double z_inf = 0, sigma_inf = 0;  // code units
   bool drift = true;
+  bool gravity = true;  // eq. (25) on the neutrals
   DriftFormula drift_formula = DriftFormula::Eq24;
   TimestepMode timestep = TimestepMode::Diffusion;
   Integrator integrator = Integrator::Kdk;
@@ -75,7 +76,7 @@ class SphSolver final : public Solver {
   // bit for bit without recomputing anything.
   SolverState snapshot() const override;
   void restore(const SolverState& state) override;
-  // Mid-run: gamma_ad, ion_c, ion_c_prime (the ionisation), sph_courant, the drift and
+  // Mid-run: gamma_ad, ion_c, ion_c_prime (the ionisation), sph_courant, gravity, the drift and
   // viscosity switches; the rest (particle number, alpha0, ...) acts on restart.
   std::vector<std::string> update_parameters(const Params& params,
                                              const std::vector<std::string>& changed) override;

@@ -66,3 +66,18 @@ TEST(SphMidRun, LowerDragCoefficientDrainsTheFieldFaster) {
               loss_same, loss_changed, t1);
   EXPECT_GT(loss_changed, loss_same * 1.2);
 }
+
+TEST(SphMidRun, GravitySwitchedOffTheLayerExpands) {
+  // Without self-gravity (eq. 25) nothing holds the layer: pressure and field push it apart,
+  // so the central density falls; with gravity it stays within 1% over the same time.
+  const Params p = small();
+  sph::SphSolver held(p), released(p);
+  const double rho0 = held.central_density();
+  Params q = p;
+  q.set("sph_gravity", 0.0);
+  EXPECT_TRUE(released.update_parameters(q, {"sph_gravity"}).empty());
+  held.advance_to(0.05);
+  released.advance_to(0.05);
+  EXPECT_NEAR(held.central_density() / rho0, 1.0, 0.01);
+  EXPECT_LT(released.central_density() / rho0, 0.97);
+}
