@@ -529,6 +529,15 @@ class View {
       ImGui::SameLine();
       if (ImGui::Button(name.c_str())) waiting_lines_.push_back("solver('" + name + "')");
     }
+    // A reference drawn beside the main solver, as the console line reference('name'); it
+    // restarts with the solver, so add it before pressing a solver button (added mid-run it
+    // first catches up to the current time).
+    ImGui::TextUnformatted("show a reference:");
+    for (const auto& name : solver_names()) {
+      ImGui::SameLine();
+      const std::string label = "+" + name;
+      if (ImGui::Button(label.c_str())) waiting_lines_.push_back("reference('" + name + "')");
+    }
     ImGui::Separator();
     for (const std::string& group : shown_groups()) {
       if (!ImGui::CollapsingHeader(group.c_str(), group == "layer" ? ImGuiTreeNodeFlags_DefaultOpen : 0))
