@@ -46,6 +46,7 @@ struct Diagnostics {
 // scalars (code or tilde units as the solver keeps them), written to HDF5 by io/snapshot_h5.
 struct SolverState {
   std::string solver;
+  std::string units = "solver-internal";  // written as each array's unit attribute
   std::vector<std::pair<std::string, std::vector<double>>> arrays;
   std::vector<std::pair<std::string, double>> scalars;
   const std::vector<double>& array(const std::string& name) const;  // throws naming it

@@ -312,6 +312,7 @@ Diagnostics FdSolver::diagnostics() const {
 SolverState FdSolver::snapshot() const {
   SolverState st;
   st.solver = name();
+  st.units = "tilde units (paper eq. 15): phi = B~/rho~ at the grid nodes";
   st.arrays = {{"phi", phi_}, {"phi_prev", phi_prev_}};
   st.scalars = {{"t_tilde", t_},          {"dt_prev", dt_prev_},       {"steps", double(steps_)},
                 {"newton_total", double(newton_total_)}, {"points", double(n_)},

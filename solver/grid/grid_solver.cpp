@@ -382,6 +382,7 @@ Diagnostics GridSolver::diagnostics() const {
 SolverState GridSolver::snapshot() const {
   SolverState st;
   st.solver = name();
+  st.units = "tilde units (paper eq. 15): z~ and v~ at the faces, phi = B~/rho~ at the nodes";
   st.arrays = {{"z", z_},           {"v", v_},           {"phi", phi_},
                {"z_prev", z_prev_}, {"v_prev", v_prev_}, {"phi_prev", phi_prev_},
                {"z_initial", z_initial_}};

@@ -16,9 +16,10 @@ void write_snapshot_to(const std::string& path, const Snapshot& snap) {
   h5.attribute("/provenance", "kind", std::string("snapshot"));
   h5.group("/state");
   h5.attribute("/state", "solver", snap.state.solver);
+  h5.attribute("/state", "units", snap.state.units);
   for (const auto& [name, value] : snap.state.scalars) h5.attribute("/state", name, value);
   for (const auto& [name, data] : snap.state.arrays)
-    h5.dataset("/state/" + name, data, "solver-internal", "state array for an exact restart");
+    h5.dataset("/state/" + name, data, snap.state.units, "state array for an exact restart");
   h5.group("/log");
   for (size_t i = 0; i < snap.log.size(); ++i) {
     char key[32];
@@ -52,8 +53,10 @@ Snapshot read_snapshot(const std::string& path) {
     throw std::runtime_error("HDF5 file '" + path + "' is not an adlayer snapshot (no /state)");
   Snapshot s;
   s.state.solver = h5.attribute_string("/state", "solver");
+  if (h5.has_attribute("/state", "units")) s.state.units = h5.attribute_string("/state", "units");
   for (const auto& name : h5.attribute_names("/state"))
-    if (name != "solver") s.state.scalars.emplace_back(name, h5.attribute_double("/state", name));
+    if (name != "solver" && name != "units")
+      s.state.scalars.emplace_back(name, h5.attribute_double("/state", name));
   for (const auto& name : h5.children("/state"))
     s.state.arrays.emplace_back(name, h5.dataset("/state/" + name));
   // Parameters: every entry of the table present in the file is restored (validated).

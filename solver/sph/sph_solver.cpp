@@ -589,6 +589,7 @@ void from_doubles(const std::vector<double>& d, std::vector<T>& v) {
 SolverState SphSolver::snapshot() const {
   SolverState st;
   st.solver = name();
+  st.units = "code units: [l] = 200 AU, [t] = 1e3 yr, G = mu0 = 1 (n_: neutrals, i_: ions)";
   auto& self = const_cast<SphSolver&>(*this);  // for_each_array only reads here
   for_each_array(self.n_, self.i_, [&](const char* key, std::vector<double>& v) {
     st.arrays.emplace_back(key, v);
