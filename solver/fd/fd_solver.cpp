@@ -6,11 +6,10 @@
 #include <string>
 
 #include "solver/physics/layer.hpp"
+#include "solver/step_schedule.hpp"
 
 namespace adl {
 namespace {
-constexpr double kGrowth = 1.2;          // largest ratio of successive steps (BDF2 stable < 2.4)
-constexpr double kFirstStepFraction = 1e-3;  // first step as a fraction of dt_max
 constexpr double kNewtonTol = 1e-13;     // relative update of Phi
 constexpr int kNewtonMaxIter = 30;
 constexpr int kMaxHalvings = 40;
@@ -217,13 +216,9 @@ void FdSolver::step(double dt_try) {
 }
 
 void FdSolver::advance_to(double t_target) {
-  while (t_ < t_target - 1e-13 * std::max(1.0, t_target)) {
-    double dt = steps_ == 0 ? kFirstStepFraction * dt_max_ : std::min(dt_max_, kGrowth * dt_prev_);
-    const double remaining = t_target - t_;
-    if (dt >= remaining) dt = remaining;
-    else if (2.0 * dt > remaining) dt = 0.5 * remaining;
-    step(dt);
-    if (std::abs(t_ - t_target) < 1e-13 * std::max(1.0, t_target)) t_ = t_target;
+  while (!StepSchedule::reached(t_, t_target)) {
+    step(StepSchedule::next(t_, t_target, steps_, dt_prev_, dt_max_));
+    t_ = StepSchedule::snap(t_, t_target);
     report_progress(t_);
   }
 }

@@ -1,4 +1,5 @@
 #include "solver/grid/grid_solver.hpp"
+#include "solver/step_schedule.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,10 +14,8 @@ namespace adl {
 namespace {
 constexpr int kBand = 3;                     // half-width of the Jacobian in interleaved order
 constexpr int kColours = 2 * kBand + 1;      // columns this far apart share a perturbation
-constexpr double kGrowth = 1.2;              // largest ratio of successive steps (BDF2 stable < 2.4)
 constexpr int kEasyIterations = 4;           // Newton iterations below which the step may grow
 constexpr int kHardIterations = 8;           // ... above which the next step shrinks
-constexpr double kFirstStepFraction = 1e-3;  // first step as a fraction of dt_max
 constexpr double kJacobianStep = 1e-7;       // relative perturbation of the Jacobian columns
 constexpr double kNewtonTol = 1e-11;         // relative update of Phi and of the cell widths
 constexpr int kNewtonMaxIter = 16;
@@ -273,18 +272,15 @@ void GridSolver::step(double dt_try, bool end_of_interval) {
 }
 
 void GridSolver::advance_to(double t_target) {
-  while (t_ < t_target - 1e-13 * std::max(1.0, t_target)) {
+  while (!StepSchedule::reached(t_, t_target)) {
     // Step control by the Newton iteration count (no error estimate: dt_max sets the accuracy).
-    double growth = kGrowth;
+    double growth = StepSchedule::kGrowth;
     if (last_iterations_ > kEasyIterations) growth = last_iterations_ > kHardIterations ? 0.7 : 1.0;
-    double dt = steps_ == 0 ? kFirstStepFraction * cfg_.dt_max
-                            : std::min(cfg_.dt_max, growth * dt_prev_);
-    const double remaining = t_target - t_;
-    const bool end_of_interval = 2.0 * dt > remaining;
-    if (dt >= remaining) dt = remaining;
-    else if (end_of_interval) dt = 0.5 * remaining;
+    bool end_of_interval = false;
+    const double dt = StepSchedule::next(t_, t_target, steps_, dt_prev_, cfg_.dt_max, growth,
+                                         &end_of_interval);
     step(dt, end_of_interval);
-    if (std::abs(t_ - t_target) < 1e-13 * std::max(1.0, t_target)) t_ = t_target;
+    t_ = StepSchedule::snap(t_, t_target);
     report_progress(t_);
   }
 }
