@@ -47,7 +47,9 @@ SphConfig SphConfig::from(const Params& p) {
   c.gravity = p.boolean("sph_gravity");
   c.drift_formula = p.choice("sph_drift_formula") == "eq23" ? DriftFormula::Eq23
                                                             : DriftFormula::Eq24;
-  c.timestep = p.choice("sph_timestep") == "paper" ? TimestepMode::Paper : TimestepMode::Diffusion;
+  const std::string ts = p.choice("sph_timestep");
+  c.timestep = ts == "paper" ? TimestepMode::Paper
+               : ts == "rkl2" ? TimestepMode::Rkl2 : TimestepMode::Diffusion;
   c.integrator = p.choice("sph_integrator") == "simple" ? Integrator::Simple : Integrator::Kdk;
   c.courant = p.real("sph_courant");
   c.eta = p.real("sph_eta");
@@ -342,14 +344,85 @@ void SphSolver::check_finite() const {
                                std::to_string(int(i_.flag[k])) + ")");
 }
 
+double SphSolver::allowed_step(std::string* name) const {
+  if (cfg_.timestep == TimestepMode::Rkl2) return cfg_.courant * terms_.hydrodynamic(name);
+  return cfg_.courant * terms_.smallest(name);
+}
+
+// rkl2 mode, the ambipolar operator: the ions move by their drift relative to the (held)
+// neutrals, dz_a/dt = v_d,a(z), v_d from eq. (24)/(23) with B = Phi n frozen into the ions.
+// This is the diffusion of B (physics.md eq. 4), parabolic, so RKL2 (Meyer, Balsara & Aslam
+// 2014, eqs. 16-17) advances it over dt in s stages, stable for dt <= dt_e (s^2+s-2)/4 with
+// dt_e = C h^2/(2D), the forward-Euler limit the diffusion mode uses. Every stage is a full
+// compute_state at the stage positions (sort, h, frozen field, rho_i, masses eq. 22, drift),
+// so edge classification and boundary ions follow the stages. The stage vector holds the
+// non-boundary ions by id (a stage may re-sort them, and a bared ion leaves the set: its rate
+// is zero from then on and it is not put back).
+void SphSolver::drift_ions_rkl2(double dt) {
+  const int s = rkl2::stages_for(dt, cfg_.courant * terms_.diffusion);
+  long max_id = 0;
+  for (long id : i_.id) max_id = std::max(max_id, id);
+  if (rkl2_slot_.size() < size_t(max_id + 1)) rkl2_slot_.resize(size_t(max_id + 1));
+  std::fill(rkl2_slot_.begin(), rkl2_slot_.end(), -1L);
+  rkl2_z_.clear();
+  for (size_t k = 0; k < i_.size(); ++k) {
+    if (i_.flag[k] == std::uint8_t(Flag::Boundary)) continue;
+    rkl2_slot_[size_t(i_.id[k])] = long(rkl2_z_.size());
+    rkl2_z_.push_back(i_.z[k]);
+  }
+  const auto rate_of_state = [&](std::vector<double>& out) {
+    std::fill(out.begin(), out.end(), 0.0);
+    for (size_t k = 0; k < i_.size(); ++k) {
+      if (!is_cloud(i_.flag[k])) continue;  // boundary, bared and envelope ions do not drift
+      out[size_t(rkl2_slot_[size_t(i_.id[k])])] = i_.vd[k];
+    }
+  };
+  bool first = true;  // L(u^n): the state is already evaluated at u^n
+  const auto L = [&](const std::vector<double>& y, std::vector<double>& out) {
+    out.resize(y.size());
+    if (!first) {
+      for (size_t k = 0; k < i_.size(); ++k) {
+        if (i_.flag[k] == std::uint8_t(Flag::Boundary)) continue;
+        i_.z[k] = y[size_t(rkl2_slot_[size_t(i_.id[k])])];
+      }
+      compute_state();
+    }
+    first = false;
+    rate_of_state(out);
+  };
+  rkl2::step(rkl2_z_, dt, s, L, rkl2_work_);
+  for (size_t k = 0; k < i_.size(); ++k) {
+    if (i_.flag[k] == std::uint8_t(Flag::Boundary)) continue;
+    i_.z[k] = rkl2_z_[size_t(rkl2_slot_[size_t(i_.id[k])])];
+  }
+  rkl2_stages_ += s;
+}
+
 double SphSolver::step(double dt_max) {
   std::string name;
-  double dt = cfg_.courant * terms_.smallest(&name);
+  double dt = allowed_step(&name);
   limiter_ = name;
   if (dt_max < dt) dt = dt_max, limiter_ = name + " (shortened to the output time)";
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
-  if (cfg_.integrator == Integrator::Kdk) {
+  if (cfg_.timestep == TimestepMode::Rkl2) {
+    // Lie splitting: (1) hydrodynamics over dt, kick-drift-kick neutrals, the ions carried by
+    // the neutral velocity at the ions (eq. 26 first term, AB2; v_prev holds its last value);
+    // (2) the ambipolar drift over dt by RKL2 with the neutrals held; the closing evaluation
+    // gives the accelerations of the next step.
+    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
+    drift(n_.z, n_.v_half, dt);
+    if (cfg_.integrator == Integrator::Kdk) drift_ab2(i_.z, i_.v_neutral, i_.v_prev, dt, dt_prev_);
+    else drift(i_.z, i_.v_neutral, dt);
+    i_.v_prev = i_.v_neutral;
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+    compute_state();
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+    if (cfg_.drift) {
+      drift_ions_rkl2(dt);
+      compute_state();
+    }
+  } else if (cfg_.integrator == Integrator::Kdk) {
     // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
@@ -377,14 +450,14 @@ void SphSolver::advance_to(double t_tilde) {
   while (t_ < target * (1.0 - 1e-14)) {
     if (steps_ >= cfg_.max_steps) {
       std::string name;
-      terms_.smallest(&name);
+      allowed_step(&name);
       throw std::runtime_error("sph: reached sph_max_steps = " + std::to_string(cfg_.max_steps) +
                                " at t~ = " + fmt(time()) + "; the step is limited by " + name +
                                " (sph_timestep=diffusion removes the ion Alfven limit)");
     }
     if (steps_ % 256 == 0) {  // predicted cost: stop early with the cause rather than grind
       std::string name;
-      const double dt = cfg_.courant * terms_.smallest(&name);
+      const double dt = allowed_step(&name);
       const double needed = (target - t_) / dt;
       if (double(steps_) + needed > 1.05 * double(cfg_.max_steps))
         throw std::runtime_error("sph: reaching t~ = " + fmt(t_tilde) + " needs about " +
@@ -396,7 +469,7 @@ void SphSolver::advance_to(double t_tilde) {
     report_progress(time());
     // a collapsing step is a failing run: stop with the cause instead of grinding on
     std::string name;
-    const double dt_now = cfg_.courant * terms_.smallest(&name);
+    const double dt_now = allowed_step(&name);
     if (dt_first_ <= 0.0) dt_first_ = dt_now;
     if (dt_now < cfg_.min_dt_ratio * dt_first_)
       throw std::runtime_error(
@@ -505,6 +578,7 @@ Diagnostics SphSolver::diagnostics() const {
       {"dt_sound", cfg_.courant * terms_.sound * to_tilde_time_},
       {"dt_magnetosonic", cfg_.courant * terms_.magnetosonic * to_tilde_time_},
       {"dt_diffusion", cfg_.courant * terms_.diffusion * to_tilde_time_},
+      {"rkl2_stages", double(rkl2_stages_)},  // rkl2 mode: drift stages over all steps
   };
   return d;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/params.hpp"
+#include "solver/physics/rkl2.hpp"
 #include "solver/solver.hpp"
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
@@ -93,6 +94,7 @@ class SphSolver final : public Solver {
   const TimestepTerms& timestep_terms() const { return terms_; }
   const SphConfig& config() const { return cfg_; }
   long steps() const { return steps_; }
+  long drift_stages() const { return rkl2_stages_; }  // rkl2 mode: RKL2 stages, all steps
   long relax_steps() const { return relax_steps_; }
   double time_code() const { return t_; }
 
@@ -112,6 +114,10 @@ class SphSolver final : public Solver {
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
   void check_finite() const;
+  // the step the criteria allow (rkl2 mode: hydrodynamic terms only) and its limiter
+  double allowed_step(std::string* name) const;
+  // rkl2 mode: the ion drift dz/dt = v_d(z) over dt by RKL2 with the neutrals held
+  void drift_ions_rkl2(double dt);
 
   SphConfig cfg_;
   Neutrals n_;
@@ -134,6 +140,11 @@ class SphSolver final : public Solver {
   Ions padded_;
   size_t boundary_ions_per_side_ = 0;
   std::vector<double> scratch_;
+  // rkl2 mode work space (allocated once, reused every step)
+  rkl2::Workspace rkl2_work_;
+  std::vector<double> rkl2_z_;      // drifting-ion (cloud + envelope) positions
+  std::vector<long> rkl2_slot_;     // ion id -> index into rkl2_z_ (-1: not drifting)
+  long rkl2_stages_ = 0;
 };
 
 }  // namespace adl::sph

@@ -16,10 +16,12 @@ double TimestepTerms::smallest(std::string* name) const {
   return best;
 }
 
-double TimestepTerms::hydrodynamic() const {
+double TimestepTerms::hydrodynamic(std::string* name) const {
   double best = velocity;
-  if (sound < best) best = sound;
-  if (magnetosonic < best) best = magnetosonic;
+  const char* which = "velocity h/|v|";
+  if (sound < best) best = sound, which = "sound h/a";
+  if (magnetosonic < best) best = magnetosonic, which = "magnetosonic h/c_ms";
+  if (name) *name = which;
   return best;
 }
 

@@ -14,7 +14,10 @@
 
 namespace adl::sph {
 
-enum class TimestepMode { Paper, Diffusion };
+//  - rkl2: the step is set by h/|v|, h/a and h/c_ms only; the ambipolar drift of the ions is
+//    advanced over it by RKL2 super-time-stepping (solver/physics/rkl2.hpp) in
+//    s ~ sqrt(4 dt / dt_diff) stages, dt_diff = C h^2/(2D) (SphSolver::step).
+enum class TimestepMode { Paper, Diffusion, Rkl2 };
 
 struct TimestepTerms {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -26,8 +29,9 @@ struct TimestepTerms {
   bool paper_mode = false;     // magnetosonic is reported but limits only in diffusion mode
   // the smallest term and its name
   double smallest(std::string* name) const;
-  // hydrodynamic limit (velocity, sound, magnetosonic) used by the initial relaxation
-  double hydrodynamic() const;
+  // hydrodynamic limit (velocity, sound, magnetosonic) used by the initial relaxation and
+  // by the rkl2 mode; name (optional) gets the limiting one
+  double hydrodynamic(std::string* name = nullptr) const;
   void include(double& term, double value) {
     if (value < term) term = value;
   }

@@ -4,6 +4,7 @@
 // the full paper run (N = 1000, t = 5.65e4 yr) is measured in docs/sph.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -130,6 +131,42 @@ TEST(SphLayer, SqrtDensityPlacementResolvesTheEnvelope) {
   ASSERT_EQ(d.get("bared_events"), 0.0);
   EXPECT_NEAR(d.get("flux") / d0.get("flux"), 1.0, kSqrtPlacementFluxTol);
   EXPECT_LT(e, kSqrtPlacementBTol);
+}
+
+TEST(SphLayer, Rkl2DriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
+  // sph_timestep=rkl2: the step is set by the hydrodynamic terms only and the ion drift is
+  // super-time-stepped (RKL2, Meyer, Balsara & Aslam 2014) over it. On the resolved layer
+  // (sqrt_density, N = 1000, t~ = 0.1) it must give the field of the explicit diffusion-mode
+  // run (whose step is C h^2/2D) with far fewer steps. Measured: B 2.7e-5 apart (L1_rel,
+  // |z| <= 3 z_inf), 90 against 1533 steps, the step 25x the explicit diffusion limit.
+  constexpr double kModesBTol = 5e-4;      // rkl2 against diffusion mode, B L1_rel
+  constexpr double kMinStepRatio = 10.0;   // rkl2 step / explicit diffusion step, at the end
+  Params p = layer_params(1000);
+  p.set("sph_placement", std::string("sqrt_density"));
+  sph::SphSolver explicit_run(p);
+  explicit_run.advance_to(0.1);
+  p.set("sph_timestep", std::string("rkl2"));
+  sph::SphSolver rkl2_run(p);
+  rkl2_run.advance_to(0.1);
+  const Diagnostics de = explicit_run.diagnostics(), dr = rkl2_run.diagnostics();
+  const Profile pe = explicit_run.profile(), pr = rkl2_run.profile();
+  const double z_inf_tilde = 1.0 + p.real("alpha0");
+  const double diff =
+      error_norms(pr.z, pr.B, pe.z, pe.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
+  // the hydrodynamic step against the explicit diffusion limit at the end of the run
+  const double ratio = std::min({dr.get("dt_velocity"), dr.get("dt_sound"),
+                                 dr.get("dt_magnetosonic")}) / dr.get("dt_diffusion");
+  const double e = b_error_against_fd(rkl2_run, p);
+  std::printf("N = 1000, sqrt_density, t~ = 0.1: rkl2 %ld steps (%.0f drift stages), diffusion "
+              "mode %ld steps; B rkl2 vs diffusion L1_rel = %.2e, hydro step / explicit "
+              "diffusion step = %.1f, B vs FD = %.3e\n",
+              dr.steps, dr.get("rkl2_stages"), de.steps, diff, ratio, e);
+  ASSERT_EQ(dr.get("bared_events"), 0.0);
+  EXPECT_LT(diff, kModesBTol);
+  EXPECT_GT(ratio, kMinStepRatio);
+  EXPECT_LT(double(dr.steps) * kMinStepRatio, double(de.steps));
+  EXPECT_LT(e, 3e-2);  // as the diffusion mode (SqrtDensityPlacementResolvesTheEnvelope)
+  EXPECT_NEAR(dr.get("flux_carried"), de.get("flux_carried"), 1e-12 * de.get("flux_carried"));
 }
 
 TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
