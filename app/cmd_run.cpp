@@ -48,16 +48,13 @@ SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scen
 }
 
 // The Run with the command line's --set applied (validated) and locked against the scene.
-void apply_sets(const SceneOptions& o, Run& run, LuaSession& lua) {
+void apply_sets(const SceneOptions& o, LuaSession& lua) {
   for (const auto& nv : o.sets) {
-    const size_t eq = nv.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--set: expected NAME=VALUE, got '" + nv + "'");
     try {
-      run.set(nv.substr(0, eq), nv.substr(eq + 1));
+      lua.set_locked(nv);
     } catch (const ParamError& e) {
       throw UsageError(std::string("--set: ") + e.what());
     }
-    lua.lock_parameter(nv.substr(0, eq));
   }
 }
 
@@ -115,7 +112,7 @@ int run_scene(const std::vector<std::string>& args, const std::string& command_l
   run.quiet = o.quiet;
   if (!o.restart.empty()) run.restart_from(o.restart);
   LuaSession lua(run, o.out_dir);
-  apply_sets(o, run, lua);
+  apply_sets(o, lua);
   std::string error;
   if (!lua.run_file(o.scene, &error)) {
     std::fprintf(stderr, "adlayer run: scene error: %s\n", error.c_str());
@@ -133,7 +130,7 @@ int run_console(const std::vector<std::string>& args, const std::string& command
   run.out_dir = o.out_dir;
   if (!o.restart.empty()) run.restart_from(o.restart);
   LuaSession lua(run, o.out_dir);
-  apply_sets(o, run, lua);
+  apply_sets(o, lua);
   if (!o.scene.empty()) {
     std::string error;
     if (!lua.run_file(o.scene, &error)) std::printf("scene error: %s\n(the console goes on)\n", error.c_str());

@@ -243,15 +243,8 @@ class View {
     run_->out_dir = o_.out_dir;
     run_->quiet = true;
     lua_ = std::make_unique<LuaSession>(*run_, o_.out_dir);
-    for (const auto& nv : o_.sets) {  // checked by parse_view_options
-      const size_t eq = nv.find('=');
-      run_->set(nv.substr(0, eq), nv.substr(eq + 1));
-      lua_->lock_parameter(nv.substr(0, eq));
-    }
-    for (const auto& [name, value] : window_values_) {
-      run_->set(name, value);
-      lua_->lock_parameter(name);
-    }
+    for (const auto& nv : o_.sets) lua_->set_locked(nv);  // checked by parse_view_options
+    for (const auto& [name, value] : window_values_) lua_->set_locked(name, value);
     pictures_ = std::make_unique<RunPictures>();
     shown_state_.clear();
     logged_ = 0;

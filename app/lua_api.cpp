@@ -528,6 +528,17 @@ void LuaSession::sandbox(long instructions, double t_max) {
   lua_sethook(L_, instruction_limit_hook, LUA_MASKCOUNT, int(std::min<long>(instructions, 1L << 30)));
 }
 
+void LuaSession::set_locked(const std::string& name, const std::string& value) {
+  run_.set(name, value);
+  locked_.push_back(name);
+}
+
+void LuaSession::set_locked(const std::string& nv) {
+  const size_t eq = nv.find('=');
+  if (eq == std::string::npos || eq == 0) throw ParamError("expected NAME=VALUE, got '" + nv + "'");
+  set_locked(nv.substr(0, eq), nv.substr(eq + 1));
+}
+
 std::string LuaSession::output_path(const std::string& name) const {
   if (out_dir_.empty() || std::filesystem::path(name).is_absolute()) return name;
   return (std::filesystem::path(out_dir_) / name).string();

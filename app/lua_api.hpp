@@ -37,8 +37,11 @@ class LuaSession {
   void clear_console_request() { console_requested_ = false; }
   // Names that complete `prefix`: API functions and parameter names.
   std::vector<std::string> completions(const std::string& prefix) const;
-  // Command-line --set names: a scene's set() of these is skipped (the command line wins).
-  void lock_parameter(const std::string& name) { locked_.push_back(name); }
+  // A value from outside the scene (--set, a window control): set in the run and locked, so
+  // the scene's own set() of that name is skipped (the command line wins). Throws ParamError
+  // for a bad name or value, and for text that is not NAME=VALUE (the one-argument form).
+  void set_locked(const std::string& name, const std::string& value);
+  void set_locked(const std::string& name_equals_value);
 
   // For untrusted input (the fuzz target): no os/io/file access, no file-writing API
   // functions, at most `instructions` Lua VM instructions per chunk, no advancing past t_max.

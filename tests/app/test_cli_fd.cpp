@@ -7,35 +7,14 @@
 #include <string>
 
 #include "solver/io/csv.hpp"
+#include "tests/run_binary.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;  // stdout + stderr
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ADL_BINARY) + " " + args + " 2>&1";
-  Result r{0, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string unique = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : unique)
-    if (c == '/') c = '_';
-  const fs::path d = fs::temp_directory_path() / ("adlayer_test_" + name + "_" + unique);
-  fs::remove_all(d);
-  return d;
-}
+using Result = adl::testing::CommandResult;
+Result run(const std::string& args) { return adl::testing::run_adlayer(args); }
+fs::path temp_dir(const std::string& name) { return adl::testing::unique_temp_dir(name); }
 }  // namespace
 
 TEST(CliFd, WritesProfilesSummaryAndHdf5) {

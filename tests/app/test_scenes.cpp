@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solver/params.hpp"
+#include "tests/run_binary.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,18 +33,13 @@ std::string reduced_size() {
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScene, RunsHeadlessAtReducedSize) {
-  const fs::path out = fs::temp_directory_path() / ("adlayer_scene_out_" + GetParam());
-  fs::remove_all(out);
-  const std::string cmd = std::string(ADL_BINARY) + " run " + ADL_SOURCE_DIR + "/scenes/" +
-                          GetParam() + reduced_size() + " --quiet --out " + out.string() + " 2>&1";
-  std::string output;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) output.append(buf, n);
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
-  EXPECT_FALSE(fs::is_empty(out)) << "the scene wrote nothing\n" << output;
+  const fs::path out = adl::testing::unique_temp_dir("scene_out");
+  const adl::testing::CommandResult r = adl::testing::run_adlayer(
+      std::string("run ") + ADL_SOURCE_DIR + "/scenes/" + GetParam() + reduced_size() +
+      " --quiet --out " + out.string());
+  ASSERT_NE(r.code, -1) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::is_empty(out)) << "the scene wrote nothing\n" << r.output;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene, ::testing::ValuesIn(scene_files()),

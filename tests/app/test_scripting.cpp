@@ -7,30 +7,14 @@
 #include <string>
 
 #include "solver/io/csv.hpp"
+#include "tests/run_binary.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
-
+using Result = adl::testing::CommandResult;
 Result run(const std::string& args, const std::string& stdin_text = "") {
-  // One stdin file per test: ctest runs tests in parallel processes.
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path input = fs::temp_directory_path() /
-                         ("adlayer_stdin_" + std::string(info->test_suite_name()) + "_" +
-                          info->name());
-  std::ofstream(input) << stdin_text;
-  const std::string cmd = std::string(ADL_BINARY) + " " + args + " < " + input.string() + " 2>&1";
-  Result r{0, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return adl::testing::run_adlayer(args, stdin_text);
 }
 
 fs::path scene(const std::string& name, const std::string& code) {
@@ -39,11 +23,7 @@ fs::path scene(const std::string& name, const std::string& code) {
   return p;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("adlayer_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return adl::testing::unique_temp_dir(name); }
 }  // namespace
 
 TEST(Scripting, ShippedFig2SceneWritesItsProfiles) {

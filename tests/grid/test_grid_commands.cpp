@@ -13,6 +13,7 @@
 #include "solver/io/csv.hpp"
 #include "solver/params.hpp"
 #include "solver/physics/layer.hpp"
+#include "tests/run_binary.hpp"
 
 using namespace adl;
 namespace fs = std::filesystem;
@@ -28,14 +29,8 @@ Result run_adlayer(const std::string& args) {
     ADD_FAILURE() << ADL_BINARY << " not found: build the adlayer target before these tests";
     return {-1, ""};
   }
-  const std::string cmd = std::string(ADL_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+  const adl::testing::CommandResult r = adl::testing::run_command(std::string(ADL_BINARY) + " " + args);
+  return {r.code, r.output};
 }
 
 fs::path scratch(const std::string& name) {

@@ -12,6 +12,7 @@
 #include <stb_image.h>
 
 #include "render/output.hpp"
+#include "tests/run_binary.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -22,15 +23,9 @@ struct Result {
 };
 
 Result run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = (env.empty() ? "" : "/usr/bin/env " + env + " ") + ADL_BINARY + " " + args + " 2>&1";
-  Result r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = adl::testing::run_command((env.empty() ? "" : "/usr/bin/env " + env + " ") +
+                                           ADL_BINARY + " " + args);
+  return {r.code, r.output};
 }
 
 fs::path temp_dir(const std::string& name) {
