@@ -18,10 +18,10 @@ std::vector<ParamSpec> sph_param_specs() {
       {"sph_drift_formula", "1", K::Choice, 0, 0, 1,
        "ion drift velocity: eq24 (density inside the operator, the paper's choice) or eq23 "
        "(Hosking & Whitworth 2004)", "sph", {"eq24", "eq23"}},
-      {"sph_gradient_correction", "1", K::Boolean, 0, 0, 1,
+      {"sph_gradient_correction", "1", K::Boolean, 1, 0, 1,
        "normalise the field gradient of the drift by the SPH estimate of dz/dz (exact for a "
        "linear B^2, also at free edges); false: eqs. (23)-(24) as printed", "sph"},
-      {"sph_timestep", "1", K::Choice, 1, 0, 2,
+      {"sph_timestep", "1", K::Choice, 2, 0, 2,
        "time step: paper = eq. (27) with the ion Alfven term; diffusion = eq. (27) without it "
        "plus the explicit ambipolar limit h^2/2D and the neutral magnetosonic limit; rkl2 = "
        "the hydrodynamic terms only, the ion drift super-time-stepped over the step (RKL2, "
@@ -31,7 +31,7 @@ std::vector<ParamSpec> sph_param_specs() {
       {"sph_integrator", "1", K::Choice, 0, 0, 1,
        "kdk: second order (leapfrog neutrals, Adams-Bashforth 2 ions); simple: the paper's "
        "first-order scheme", "sph", {"kdk", "simple"}},
-      {"sph_eta", "1", K::Real, 1.2, 0.8, 3.0,
+      {"sph_eta", "1", K::Real, 2.0, 0.8, 3.0,
        "smoothing length in mean particle spacings, h = eta m / rho", "sph"},
       {"sph_h_tolerance", "1", K::Real, 1e-6, 1e-12, 1e-2,
        "relative tolerance of the smoothing-length iteration", "sph"},
@@ -45,7 +45,7 @@ std::vector<ParamSpec> sph_param_specs() {
        "beta of the ion artificial viscosity Pi_ab in eqs. (23)-(24)", "sph"},
       {"sph_neville_points", "1", K::Integer, 4, 1, 16,
        "nearest ions used in the Neville interpolation of v_d at the neutrals", "sph"},
-      {"sph_placement", "1", K::Choice, 0, 0, 1,
+      {"sph_placement", "1", K::Choice, 1, 0, 1,
        "initial particles: equal_mass (the paper; the outermost particle sits near 3.4 z_inf "
        "at N = 1000) or sqrt_density (spacing ~ rho^(-1/2), masses of eq. 20, resolves the "
        "layer out to sph_cloud_edge)", "sph", {"equal_mass", "sqrt_density"}},
@@ -56,10 +56,21 @@ std::vector<ParamSpec> sph_param_specs() {
       {"sph_relax", "t_dyn", K::Real, 10.0, 0.0, 1000.0,
        "damped relaxation of the initial layer (field frozen in) before t = 0, in dynamical "
        "times a / (2 pi G sigma_inf); 0 starts from the particle layout of eq. (20) as is", "sph"},
-      {"sph_boundary_field", "1", K::Choice, 0, 0, 1,
-       "field of the boundary ions: constant = that of the outermost cloud ion (zero gradient); "
-       "alpha = B^2/rho of the outermost cloud ion kept, B ~ rho^(1/2) as in eqs. (20)-(21)",
-       "sph", {"constant", "alpha"}},
+      {"sph_boundary_field", "1", K::Choice, 2, 0, 2,
+       "field of the boundary ions: envelope = the envelope's initial magnetisation held, "
+       "B^2/rho = alpha0 at the neutral density there (as the grid's truncated edge holds its "
+       "initial B); constant = that of the outermost cloud ion (zero gradient); alpha = B^2/rho "
+       "of the outermost cloud ion kept",
+       "sph", {"constant", "alpha", "envelope"}},
+      {"sph_edge_ions", "1", K::Choice, 0, 0, 1,
+       "ions that drift beyond the outermost cloud neutral: escape = leave the layer with their "
+       "flux (booked as escaped, like bared ions); freeze = kept, frozen into the boundary "
+       "neutrals (no drift)", "sph", {"escape", "freeze"}},
+      {"sph_boundary_extrapolation", "1", K::Choice, 0, 0, 1,
+       "pressure and drag accelerations of the boundary neutrals: constant = those of the "
+       "outermost cloud neutral (the boundary region moves with the edge); linear = the paper's "
+       "linear extrapolation from the two outermost cloud neutrals (fragile where they differ "
+       "much: the boundary region can fold at N <= 500)", "sph", {"constant", "linear"}},
       {"sph_min_dt_ratio", "1", K::Real, 1e-2, 0.0, 1.0,
        "stop with a message when the time step falls below this fraction of the first step "
        "(a collapsing layer); 0 never stops", "sph"},

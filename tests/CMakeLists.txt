@@ -19,7 +19,7 @@ function(adl_add_tests dir libs)
 endfunction()
 
 adl_add_tests(solver adl_core)
-adl_add_tests(sph adl_sph)
+adl_add_tests(sph "adl_sph;adl_grid")  # the layer tests compare with the grid reference
 adl_add_tests(grid adl_grid)
 if(TARGET adl_render)
   adl_add_tests(render "adl_core;adl_render")

@@ -7,7 +7,7 @@
 namespace adl::sph {
 
 bool extrapolate_from_cloud(const std::vector<double>& z, const std::vector<std::uint8_t>& flag,
-                            std::vector<double>& f) {
+                            std::vector<double>& f, int order) {
   const size_t n = z.size();
   // the two outermost cloud particles on each side
   size_t lo[2] = {n, n}, hi[2] = {n, n};
@@ -23,7 +23,8 @@ bool extrapolate_from_cloud(const std::vector<double>& z, const std::vector<std:
       ok = false;
       continue;
     }
-    const double slope = (f[pair[0]] - f[pair[1]]) / (z[pair[0]] - z[pair[1]]);
+    const double slope =
+        order == 0 ? 0.0 : (f[pair[0]] - f[pair[1]]) / (z[pair[0]] - z[pair[1]]);
     f[k] = f[pair[0]] + slope * (z[k] - z[pair[0]]);
   }
   return ok;
@@ -33,7 +34,7 @@ EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
                               const std::vector<double>& h_cross,
                               const std::vector<double>& z_neutrals,
                               const std::vector<std::uint8_t>& neutral_flag,
-                              std::vector<std::uint8_t>& ion_flag) {
+                              bool escape_beyond_edge, std::vector<std::uint8_t>& ion_flag) {
   EdgeEvents ev;
   double z_lo = 0.0, z_hi = 0.0;  // outermost cloud neutrals
   for (size_t k = 0; k < z_neutrals.size(); ++k)
@@ -50,10 +51,11 @@ EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
     if (ion_flag[a] == std::uint8_t(Flag::Boundary) || ion_flag[a] == std::uint8_t(Flag::Bared))
       continue;
     const auto [lo, hi] = range_within(z_neutrals, z_ions[a], kKernelSupport * h_cross[a]);
-    if (lo == hi) {
+    const bool beyond = z_ions[a] < z_lo || z_ions[a] > z_hi;
+    if (lo == hi || (escape_beyond_edge && beyond)) {
       ion_flag[a] = std::uint8_t(Flag::Bared);
       ev.bared.push_back(a);
-    } else if (is_cloud(ion_flag[a]) && (z_ions[a] < z_lo || z_ions[a] > z_hi)) {
+    } else if (is_cloud(ion_flag[a]) && beyond) {
       ion_flag[a] = std::uint8_t(Flag::Envelope);
       ++ev.envelope;
     }

@@ -61,7 +61,12 @@ SphConfig SphConfig::from(const Params& p) {
   c.boundary_depth = p.real("sph_boundary_depth");
   c.max_steps = p.integer("sph_max_steps");
   c.relax_dynamical_times = p.real("sph_relax");
-  c.boundary_field_alpha = p.choice("sph_boundary_field") == "alpha";
+  const std::string bf = p.choice("sph_boundary_field");
+  c.boundary_field = bf == "alpha"      ? SphConfig::BoundaryField::Alpha
+                     : bf == "envelope" ? SphConfig::BoundaryField::Envelope
+                                        : SphConfig::BoundaryField::Constant;
+  c.edge_ions_escape = p.choice("sph_edge_ions") == "escape";
+  c.boundary_linear = p.choice("sph_boundary_extrapolation") == "linear";
   c.gradient_correction = p.boolean("sph_gradient_correction");
   c.sqrt_density_placement = p.choice("sph_placement") == "sqrt_density";
   c.min_dt_ratio = p.real("sph_min_dt_ratio");
@@ -173,13 +178,20 @@ void SphSolver::relax() {
   const double t_end = cfg_.relax_dynamical_times * t_dyn;
   double t = 0.0;
   compute_state();
+  long max_id = 0;
+  for (long id : n_.id) max_id = std::max(max_id, id);
+  std::vector<double> twin(size_t(max_id + 1), 0.0);  // neutral position by id
   while (t < t_end) {
     // C <= 0.3: leapfrog needs omega dt < 2 for the shortest waves, omega ~ c_ms pi / spacing
     const double dt = std::min(std::min(cfg_.courant, 0.3) * terms_.hydrodynamic(), t_end - t);
     const double damp = std::exp(-dt / t_dyn);
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = (n_.v[k] + n_.acc[k] * dt) * damp;
     drift(n_.z, n_.v, dt);
-    drift(i_.z, i_.v, dt);
+    // the field frozen into the neutrals: each ion stays on the neutral it started on (same
+    // id), so no ion leaves the neutrals' edge before the clock starts
+    for (size_t k = 0; k < n_.size(); ++k) twin[size_t(n_.id[k])] = n_.z[k];
+    for (size_t k = 0; k < i_.size(); ++k)
+      if (is_cloud(i_.flag[k])) i_.z[k] = twin[size_t(i_.id[k])];
     compute_state();
     t += dt;
     ++relax_steps_;
@@ -229,13 +241,17 @@ void SphSolver::extrapolate_boundary_field() {
   // away, measured in docs/sph.md.)
   const size_t nb = boundary_ions_per_side_;
   const size_t lo = nb, hi = i_.size() - nb - 1;
-  const bool keep_alpha = cfg_.boundary_field_alpha;
+  const auto mode = cfg_.boundary_field;
+  const double envelope_b = std::sqrt(2.0 * cfg_.alpha0 * kMu0) * cfg_.sound_speed;
   for (size_t j = 1; j <= nb; ++j) {
     for (const auto& [edge, k] : {std::pair<size_t, size_t>{lo, lo - j}, {hi, hi + j}}) {
-      // keep_alpha: B^2 / rho of the edge ion continued outward, B_g = B_e (rho_g / rho_e)^{1/2}
       const double rho_edge = i_.rho_n[edge];
-      i_.B[k] = keep_alpha && rho_edge > 0.0 ? i_.B[edge] * std::sqrt(i_.rho_n[k] / rho_edge)
-                                             : i_.B[edge];
+      if (mode == SphConfig::BoundaryField::Envelope)  // eqs. (20)-(21): B^2/2mu0 = alpha0 p
+        i_.B[k] = envelope_b * std::sqrt(i_.rho_n[k]);
+      else if (mode == SphConfig::BoundaryField::Alpha && rho_edge > 0.0)
+        i_.B[k] = i_.B[edge] * std::sqrt(i_.rho_n[k] / rho_edge);  // B_g = B_e (rho_g/rho_e)^1/2
+      else
+        i_.B[k] = i_.B[edge];
     }
   }
 }
@@ -252,7 +268,8 @@ void SphSolver::compute_state() {
   // ions: smoothing length for the neutral neighbours; bared ions before the sums
   interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
   // bared ions leave the layer (their flux is booked as escaped); envelope ions freeze in
-  const EdgeEvents ev = classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, i_.flag);
+  const EdgeEvents ev =
+      classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, cfg_.edge_ions_escape, i_.flag);
   for (size_t k : ev.bared) {
     bared_.push_back({time(), steps_, i_.id[k], i_.z[k] * cfg_.code.length / cfg_.tilde.length});
     escaped_flux_ += i_.flux[k];
@@ -299,8 +316,11 @@ void SphSolver::compute_state() {
   pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
   layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);  // sigma also for the outputs
   if (!cfg_.gravity) std::fill(n_.acc_gravity.begin(), n_.acc_gravity.end(), 0.0);
-  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure);
-  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag);
+  // boundary neutrals: pressure and drag of the outermost cloud neutral (constant) or the
+  // paper's linear extrapolation; gravity is their own
+  const int bn_order = cfg_.boundary_linear ? 1 : 0;
+  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure, bn_order);
+  extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag, bn_order);
   for (size_t k = 0; k < n_.size(); ++k)
     n_.acc[k] = n_.acc_pressure[k] + n_.acc_drag[k] + n_.acc_gravity[k];
   // time-step terms, eq. (27) (+ the diffusion-mode limits)
@@ -315,7 +335,10 @@ void SphSolver::compute_state() {
     if (!is_cloud(i_.flag[k])) continue;
     const double h = std::min(i_.h[k], i_.h_cross[k]);
     const double B2 = i_.B[k] * i_.B[k];
-    if (i_.v[k] != 0.0) t.include(t.velocity, h / std::abs(i_.v[k]));
+    // rkl2: the drift part of eq. (26) is advanced by the RKL2 stages (bounded by the diffusion
+    // limit), so only the neutral velocity at the ion limits the hydrodynamic step
+    const double v_ion = cfg_.timestep == TimestepMode::Rkl2 ? i_.v_neutral[k] : i_.v[k];
+    if (v_ion != 0.0) t.include(t.velocity, h / std::abs(v_ion));
     t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(a * a + B2 / (kMu0 * i_.rho_n[k])));
     if (cfg_.timestep == TimestepMode::Paper) {
       t.include(t.alfven_ion, h / std::sqrt(B2 / (kMu0 * i_.rho_i[k])));

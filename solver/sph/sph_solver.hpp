@@ -32,18 +32,21 @@ struct SphConfig {
   bool drift = true;
   bool gravity = true;  // eq. (25) on the neutrals
   DriftFormula drift_formula = DriftFormula::Eq24;
-  TimestepMode timestep = TimestepMode::Diffusion;
+  TimestepMode timestep = TimestepMode::Rkl2;
   Integrator integrator = Integrator::Kdk;
-  double courant = 0.8, eta = 1.2, h_tolerance = 1e-6;
+  double courant = 0.8, eta = 2.0, h_tolerance = 1e-6;
   Viscosity viscosity, ion_viscosity;
   int neville_points = 4;
   double cloud_edge = 4.5, boundary_depth = 4.0;
   long max_steps = 20000000;
   double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first
   double relax_dynamical_times = 10.0;  // damped relaxation before t = 0
-  bool sqrt_density_placement = false;   // particle spacing ~ rho^{-1/2} (else equal mass)
-  bool gradient_correction = false;      // normalised field gradient in the drift
-  bool boundary_field_alpha = false;     // boundary-ion field: B^2/rho kept (else constant)
+  bool sqrt_density_placement = true;    // particle spacing ~ rho^{-1/2} (else equal mass)
+  bool gradient_correction = true;       // normalised field gradient in the drift
+  enum class BoundaryField { Constant, Alpha, Envelope };
+  BoundaryField boundary_field = BoundaryField::Envelope;  // field of the boundary ions
+  bool edge_ions_escape = true;          // ions beyond the neutral edge leave (else freeze)
+  bool boundary_linear = false;          // boundary-neutral accelerations: linear (paper) or constant
   CodeUnits code{};
   TildeUnits tilde{};
   static SphConfig from(const Params& p);

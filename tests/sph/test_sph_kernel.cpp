@@ -144,7 +144,7 @@ TEST(Boundaries, BaredAndEnvelopeIons) {
   std::vector<std::uint8_t> fn{C, C, C, C, C, Bd};
   std::vector<double> zi{-1.5, 0.5, 2.5, 9.0}, hc(4, 0.6);
   std::vector<std::uint8_t> fi{C, C, C, C};
-  const EdgeEvents ev = classify_edge_ions(zi, hc, zn, fn, fi);
+  const EdgeEvents ev = classify_edge_ions(zi, hc, zn, fn, /*escape_beyond_edge=*/false, fi);
   ASSERT_EQ(ev.bared.size(), 1u);       // z = 9: no neutral within 1.2
   EXPECT_EQ(ev.bared[0], 3u);
   EXPECT_EQ(ev.envelope, 1);            // z = 2.5: beyond the outermost cloud neutral
@@ -152,4 +152,19 @@ TEST(Boundaries, BaredAndEnvelopeIons) {
   EXPECT_EQ(fi[1], C);
   EXPECT_EQ(fi[2], std::uint8_t(Flag::Envelope));
   EXPECT_EQ(fi[3], std::uint8_t(Flag::Bared));
+}
+
+TEST(Boundaries, IonsBeyondTheNeutralEdgeEscapeWhenAsked) {
+  const std::uint8_t C = std::uint8_t(Flag::Cloud), Bd = std::uint8_t(Flag::Boundary);
+  std::vector<double> zn{-2, -1, 0, 1, 2, 3};
+  std::vector<std::uint8_t> fn{C, C, C, C, C, Bd};
+  std::vector<double> zi{-1.5, 0.5, 2.5, 9.0}, hc(4, 0.6);
+  std::vector<std::uint8_t> fi{C, C, C, C};
+  const EdgeEvents ev = classify_edge_ions(zi, hc, zn, fn, /*escape_beyond_edge=*/true, fi);
+  ASSERT_EQ(ev.bared.size(), 2u);  // z = 2.5 (beyond the edge) and z = 9 (no neutral)
+  EXPECT_EQ(ev.bared[0], 2u);
+  EXPECT_EQ(ev.bared[1], 3u);
+  EXPECT_EQ(ev.envelope, 0);
+  EXPECT_EQ(fi[1], C);
+  EXPECT_EQ(fi[2], std::uint8_t(Flag::Bared));
 }

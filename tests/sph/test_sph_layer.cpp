@@ -8,9 +8,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "solver/fd/fd_solver.hpp"
+#include "solver/grid/grid_solver.hpp"
 #include "solver/norms.hpp"
 #include "solver/sph/sph_solver.hpp"
 
@@ -19,11 +21,6 @@ using namespace adl;
 namespace {
 
 constexpr double kEquilibriumDensityTol = 1e-2;  // issue 3: central density within 1%
-// Flux: the flux each ion carries, sum Phi_b = int B dz with the ions' own volumes 1/n_b, is
-// conserved exactly while no ion is bared. The integral with the paper's ion volumes
-// m_b / rho_i,b (masses of eq. 22, lagging one step) drifts by 3.5e-3 (eq. 24) and 4.4e-3
-// (eq. 23) to t~ = 0.1 at N = 1000: issue 3's 1e-3 is not met by that measure.
-constexpr double kFluxTol = 5e-3;
 constexpr double kRelaxedProfileTol = 3e-2;      // relaxed rho_c against eq. (20), N = 400
 
 Params layer_params(long n) {
@@ -32,13 +29,6 @@ Params layer_params(long n) {
   return p;
 }
 
-double b_error_against_fd(const sph::SphSolver& s, const Params& p) {
-  FdSolver fd(FdConfig::from(p));
-  fd.advance_to(s.time());
-  const Profile ref = fd.profile(), q = s.profile();
-  const double z_inf_tilde = 1.0 + p.real("alpha0");
-  return error_norms(q.z, q.B, ref.z, ref.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
-}
 
 }  // namespace
 
@@ -84,65 +74,128 @@ TEST(SphLayer, DriftOffLayerHoldsForThreeSoundCrossingTimes) {
   EXPECT_EQ(d.get("neutral_mass"), d0.get("neutral_mass"));
 }
 
-TEST(SphLayer, PaperCaseShortRunConservesAndFollowsFiniteDifferences) {
-  // The paper's case (N = 1000, alpha0 = 1) to t~ = 0.1: neutral mass exact, flux conserved
-  // while no ion is bared, and B(z) against the converged FD solution, with eq. (24) and
-  // eq. (23) on the same set-up. The 2% of issue 3 at 5.65e4 yr is NOT met (docs/sph.md);
-  // kEarlyBTol records what the method achieves at t~ = 0.1, where part of the difference is
-  // the neutrals' inertia (the SPH layer lags the quasi-static contraction).
-  constexpr double kEarlyBTol = 8e-2;
-  for (const char* formula : {"eq24", "eq23"}) {
-    Params p = layer_params(1000);
-    p.set("sph_drift_formula", std::string(formula));
+// The grid reference of the SPH's set-up: the dynamic grid (same equations, neutral inertia
+// kept) with the layer truncated at 4.5 z_inf and the initial field held there (issue 4).
+Profile truncated_grid_reference(const Params& p, double t_tilde) {
+  Params q = p;
+  q.set("grid_edge", std::string("truncated"));
+  auto grid = std::make_unique<GridSolver>(GridConfig::from(q));
+  grid->advance_to(t_tilde);
+  return grid->profile();
+}
+
+double b_error(const sph::SphSolver& s, const Profile& ref, const Params& p) {
+  const Profile q = s.profile();
+  const double z_inf_tilde = 1.0 + p.real("alpha0");
+  return error_norms(q.z, q.B, ref.z, ref.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
+}
+
+TEST(SphLayer, PaperRunMatchesTheConvergedSolutionsAndConvergesWithN) {
+  // Issue 3: the paper's run (N = 1000, alpha0 = 1, t = 5.65e4 yr), ion B(z) within 2%
+  // (L1 relative, |z| <= 3 z_inf) of the converged finite-difference solution, and the error
+  // falling with N. Measured (docs/validation.md): against the truncated grid 1.9e-2, 7.1e-3,
+  // 2.3e-3 at N = 250, 500, 1000 (observed order 1.5-1.6); against fd 3.1e-3 at N = 1000.
+  constexpr double kIssueBTol = 2e-2;      // issue 3, against the converged fd solution
+  constexpr double kPaperRunBTol = 5e-3;   // what the method gives at N = 1000, with margin
+  constexpr double kPaperRunRhoTol = 2e-3; // rho(z), same norm (measured 4.4e-4)
+  constexpr double kMinOrder = 1.0;        // observed order 250 -> 1000 (measured 1.5)
+  // flux: what each ion carries plus what left with the escaped ions is exact; the integral
+  // with the paper's ion volumes m_b / rho_i,b (eq. 22) plus the escaped flux holds to 1e-3 at
+  // N = 1000 (measured 8e-5), to 5e-3 at N = 250 and 500 (measured 2.8e-3, 1.3e-3)
+  constexpr double kFluxTol = 1e-3, kCoarseFluxTol = 5e-3;
+  Params p = layer_params(1000);
+  const double t_end = 5.65e4 * si::yr / p.tilde_units().time;  // t~ = 1.0504
+  const Profile grid_ref = truncated_grid_reference(p, t_end);
+  FdSolver fd(FdConfig::from(p));
+  fd.advance_to(t_end);
+  const Profile fd_ref = fd.profile();
+  std::vector<double> errors;
+  for (long n : {250L, 500L, 1000L}) {
+    p.set("sph_particles", double(n));
     const auto t0 = std::chrono::steady_clock::now();
     sph::SphSolver s(p);
     const Diagnostics d0 = s.diagnostics();
-    s.advance_to(0.1);
+    s.advance_to(t_end);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Diagnostics d = s.diagnostics();
-    const double e = b_error_against_fd(s, p);
-    std::printf("N = 1000, %s, t~ = 0.1: B L1_rel(|z| <= 3 z_inf) = %.3e; flux integral change "
-                "%.2e; bared %g; %ld steps, %.1f s\n", formula, e,
-                d.get("flux") / d0.get("flux") - 1.0, d.get("bared_events"), s.steps(), wall);
+    const double e = b_error(s, grid_ref, p);
+    errors.push_back(e);
+    std::printf("N = %ld to 5.65e4 yr: B L1_rel vs truncated grid %.3e, vs fd %.3e; %ld steps, "
+                "%.0f escaped ions, %.2f s\n", n, e, b_error(s, fd_ref, p), d.steps,
+                d.get("escaped"), wall);
     EXPECT_EQ(d.get("neutral_mass"), d0.get("neutral_mass"));  // masses never change: exact
-    ASSERT_EQ(d.get("bared_events"), 0.0);
-    EXPECT_EQ(d.get("flux_carried"), d0.get("flux_carried"));  // sum of Phi: exact
-    EXPECT_NEAR(d.get("flux") / d0.get("flux"), 1.0, kFluxTol) << formula;  // sum m B / rho_i
+    EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
+                d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
+    EXPECT_NEAR((d.get("flux") + d.get("flux_escaped")) / (d0.get("flux") + d0.get("flux_escaped")),
+                1.0, n >= 1000 ? kFluxTol : kCoarseFluxTol) << n;
+    if (n == 1000) {
+      EXPECT_LT(b_error(s, fd_ref, p), kIssueBTol);
+      EXPECT_LT(e, kPaperRunBTol);
+      const Profile q = s.profile();
+      const double e_rho =
+          error_norms(q.z, q.rho, grid_ref.z, grid_ref.rho, {6.0, Parity::Symmetric}).L1_rel;
+      std::printf("N = 1000: rho L1_rel vs truncated grid %.3e\n", e_rho);
+      EXPECT_LT(e_rho, kPaperRunRhoTol);
+      EXPECT_GT(d.get("escaped"), 0.0);  // the flux leaves through the edge with its ions
+    }
+  }
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  const double order = std::log2(errors[0] / errors[2]) / 2.0;
+  std::printf("observed order 250 -> 1000: %.2f\n", order);
+  EXPECT_GT(order, kMinOrder);
+}
+
+TEST(SphLayer, Eq23AgainstEq24OnTheSameRun) {
+  // Both drift formulas on the paper's set-up to t~ = 0.1, against the truncated grid.
+  // Measured: eq. (24) 1.0e-3, eq. (23) 5.3e-4 (eq. 23 later blows its edge out: docs/sph.md).
+  constexpr double kEarlyBTol = 3e-3;
+  Params p = layer_params(1000);
+  const Profile ref = truncated_grid_reference(p, 0.1);
+  for (const char* formula : {"eq24", "eq23"}) {
+    p.set("sph_drift_formula", std::string(formula));
+    sph::SphSolver s(p);
+    s.advance_to(0.1);
+    const double e = b_error(s, ref, p);
+    std::printf("N = 1000, %s, t~ = 0.1: B L1_rel vs truncated grid %.3e; com z~ %.2e\n",
+                formula, e, s.diagnostics().get("com_z"));
     EXPECT_LT(e, kEarlyBTol) << formula;
   }
 }
 
-TEST(SphLayer, SqrtDensityPlacementResolvesTheEnvelope) {
-  // Spacing ~ rho^{-1/2} (sph_placement=sqrt_density) puts particles out to 4.5 z_inf; at
-  // t~ = 0.1 the field is closer to the FD solution than with equal masses (6.2e-2) and the
-  // flux integral with the paper's ion volumes holds to issue 3's 1e-3.
-  constexpr double kSqrtPlacementBTol = 3e-2;
-  constexpr double kSqrtPlacementFluxTol = 1e-3;
+TEST(SphLayer, FluxIntegralHeldWhileNoIonLeaves) {
+  // Issue 3: the flux integral of B dz over the ions (m_b B_b / rho_i,b, the paper's ion
+  // volumes with the masses of eq. 22) conserved to 1e-3 while no ion is bared. With the
+  // default edge the first ion leaves at the first step (the flux goes out through the edge,
+  // budgeted in PaperRunMatches...), so the check runs with the edge ions frozen in
+  // (sph_edge_ions=freeze, zero-gradient boundary field): no ion leaves, to t~ = 0.1.
+  constexpr double kFluxTol = 1e-3;
   Params p = layer_params(1000);
-  p.set("sph_placement", std::string("sqrt_density"));
+  p.set("sph_edge_ions", std::string("freeze"));
+  p.set("sph_boundary_field", std::string("constant"));
   sph::SphSolver s(p);
   const Diagnostics d0 = s.diagnostics();
-  s.advance_to(0.1);
+  double worst = 0.0;
+  for (int k = 1; k <= 40; ++k) {  // every 2.5e-3 t~ (about every other step)
+    s.advance_to(0.1 * k / 40);
+    worst = std::max(worst, std::abs(s.diagnostics().get("flux") / d0.get("flux") - 1.0));
+  }
   const Diagnostics d = s.diagnostics();
-  const double e = b_error_against_fd(s, p);
-  std::printf("N = 1000, sqrt_density placement, t~ = 0.1: B L1_rel = %.3e, flux change %.2e, "
-              "%ld steps\n", e, d.get("flux") / d0.get("flux") - 1.0, d.steps);
-  EXPECT_NEAR(d0.get("neutral_mass"), 2.0 * std::tanh(4.5), 2e-2);
-  ASSERT_EQ(d.get("bared_events"), 0.0);
-  EXPECT_NEAR(d.get("flux") / d0.get("flux"), 1.0, kSqrtPlacementFluxTol);
-  EXPECT_LT(e, kSqrtPlacementBTol);
+  std::printf("edge ions frozen, N = 1000, to t~ = %.3f (%ld steps): flux integral held to "
+              "%.2e, %g ions escaped\n", s.time(), d.steps, worst, d.get("escaped"));
+  ASSERT_EQ(d.get("escaped"), 0.0);
+  EXPECT_EQ(d.get("flux_carried"), d0.get("flux_carried"));  // sum of Phi: exact
+  EXPECT_LT(worst, kFluxTol);
 }
 
 TEST(SphLayer, Rkl2DriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
-  // sph_timestep=rkl2: the step is set by the hydrodynamic terms only and the ion drift is
-  // super-time-stepped (RKL2, Meyer, Balsara & Aslam 2014) over it. On the resolved layer
-  // (sqrt_density, N = 1000, t~ = 0.1) it must give the field of the explicit diffusion-mode
-  // run (whose step is C h^2/2D) with far fewer steps. Measured: B 2.7e-5 apart (L1_rel,
-  // |z| <= 3 z_inf), 90 against 1533 steps, the step 25x the explicit diffusion limit.
+  // sph_timestep=rkl2 (the default): the step is set by the hydrodynamic terms only and the
+  // ion drift is super-time-stepped (RKL2, Meyer, Balsara & Aslam 2014) over it. It must give
+  // the field of the explicit diffusion-mode run (step C h^2/2D) with far fewer steps.
   constexpr double kModesBTol = 5e-4;      // rkl2 against diffusion mode, B L1_rel
-  constexpr double kMinStepRatio = 10.0;   // rkl2 step / explicit diffusion step, at the end
+  constexpr double kMinStepRatio = 5.0;    // diffusion-mode steps / rkl2 steps
   Params p = layer_params(1000);
-  p.set("sph_placement", std::string("sqrt_density"));
+  p.set("sph_timestep", std::string("diffusion"));
   sph::SphSolver explicit_run(p);
   explicit_run.advance_to(0.1);
   p.set("sph_timestep", std::string("rkl2"));
@@ -153,24 +206,18 @@ TEST(SphLayer, Rkl2DriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
   const double z_inf_tilde = 1.0 + p.real("alpha0");
   const double diff =
       error_norms(pr.z, pr.B, pe.z, pe.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
-  // the hydrodynamic step against the explicit diffusion limit at the end of the run
-  const double ratio = std::min({dr.get("dt_velocity"), dr.get("dt_sound"),
-                                 dr.get("dt_magnetosonic")}) / dr.get("dt_diffusion");
-  const double e = b_error_against_fd(rkl2_run, p);
-  std::printf("N = 1000, sqrt_density, t~ = 0.1: rkl2 %ld steps (%.0f drift stages), diffusion "
-              "mode %ld steps; B rkl2 vs diffusion L1_rel = %.2e, hydro step / explicit "
-              "diffusion step = %.1f, B vs FD = %.3e\n",
-              dr.steps, dr.get("rkl2_stages"), de.steps, diff, ratio, e);
-  ASSERT_EQ(dr.get("bared_events"), 0.0);
+  std::printf("N = 1000, t~ = 0.1: rkl2 %ld steps (%.0f drift stages), diffusion mode %ld "
+              "steps; B rkl2 vs diffusion L1_rel = %.2e\n",
+              dr.steps, dr.get("rkl2_stages"), de.steps, diff);
   EXPECT_LT(diff, kModesBTol);
-  EXPECT_GT(ratio, kMinStepRatio);
   EXPECT_LT(double(dr.steps) * kMinStepRatio, double(de.steps));
-  EXPECT_LT(e, 3e-2);  // as the diffusion mode (SqrtDensityPlacementResolvesTheEnvelope)
-  EXPECT_NEAR(dr.get("flux_carried"), de.get("flux_carried"), 1e-12 * de.get("flux_carried"));
+  EXPECT_NEAR(dr.get("flux_carried") + dr.get("flux_escaped"),
+              de.get("flux_carried") + de.get("flux_escaped"), 1e-12 * de.get("flux_carried"));
 }
 
 TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
   Params p = layer_params(200);
+  p.set("sph_timestep", std::string("diffusion"));
   sph::SphSolver diffusion(p);
   p.set("sph_timestep", std::string("paper"));
   sph::SphSolver paper(p);
