@@ -53,7 +53,7 @@ std::vector<ParamSpec> sph_param_specs() {
        "half thickness of the cloud in initial z / z_inf (paper: 4.5)", "sph"},
       {"sph_boundary_depth", "h", K::Real, 4.0, 0.0, 10.0,
        "depth of each boundary region in smoothing lengths (paper: 4 h)", "sph"},
-      {"sph_relax", "t_dyn", K::Real, 10.0, 0.0, 1000.0,
+      {"sph_relax", "t_dyn", K::Real, 2.0, 0.0, 1000.0,
        "damped relaxation of the initial layer (field frozen in) before t = 0, in dynamical "
        "times a / (2 pi G sigma_inf); 0 starts from the particle layout of eq. (20) as is", "sph"},
       {"sph_boundary_field", "1", K::Choice, 2, 0, 2,

@@ -47,10 +47,11 @@ EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
       z_hi = z_neutrals[k];
       break;
     }
+  SortedWalker walk(z_neutrals);
   for (size_t a = 0; a < z_ions.size(); ++a) {
     if (ion_flag[a] == std::uint8_t(Flag::Boundary) || ion_flag[a] == std::uint8_t(Flag::Bared))
       continue;
-    const auto [lo, hi] = range_within(z_neutrals, z_ions[a], kKernelSupport * h_cross[a]);
+    const auto [lo, hi] = walk.range_within(z_ions[a], kKernelSupport * h_cross[a]);
     const bool beyond = z_ions[a] < z_lo || z_ions[a] > z_hi;
     if (lo == hi || (escape_beyond_edge && beyond)) {
       ion_flag[a] = std::uint8_t(Flag::Bared);

@@ -15,37 +15,50 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
   const size_t n = z.size();
   rho.resize(n);
   SmoothingIteration it;
-  std::vector<char> done(n, 0);
+  static thread_local std::vector<char> done;  // no allocation per call in the step loop
+  done.assign(n, 0);
   for (it.iterations = 1; it.iterations <= max_iterations; ++it.iterations) {
     it.max_rel_change = 0.0;
     bool all = true;
     for (size_t a = 0; a < n; ++a) {
       if (done[a]) continue;
-      const double ha = h[a];
+      const double ha = h[a], inv_h = 1.0 / ha;
       const double r = kKernelSupport * ha;
-      double sum = 0.0, dsum = 0.0;
+      // sums of m w(q) and m (w + q dw/dq), q = |z_a - z_b| / h_a; the kernel's factors
+      // (2/3)/h and -(2/3)/h^2 (kernel.hpp) are applied once below
+      double sw = 0.0, swd = 0.0;
+      const auto add = [&](size_t b) {
+        const double q = std::abs(z[a] - z[b]) * inv_h;
+        double w, dw;
+        if (q < 1.0) {
+          w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+          dw = -3.0 * q + 2.25 * q * q;
+        } else {
+          const double t = 2.0 - q;
+          w = 0.25 * t * t * t;
+          dw = -0.75 * t * t;
+        }
+        sw += m[b] * w;
+        swd += m[b] * (w + q * dw);
+      };
       // walk out from a's own index in the sorted array
-      for (size_t b = a; b < n && z[b] - z[a] < r; ++b) {
-        sum += m[b] * kernel(z[a] - z[b], ha);
-        dsum += m[b] * kernel_dh(z[a] - z[b], ha);
-      }
-      for (size_t b = a; b-- > 0 && z[a] - z[b] < r;) {
-        sum += m[b] * kernel(z[a] - z[b], ha);
-        dsum += m[b] * kernel_dh(z[a] - z[b], ha);
-      }
+      for (size_t b = a; b < n && z[b] - z[a] < r; ++b) add(b);
+      for (size_t b = a; b-- > 0 && z[a] - z[b] < r;) add(b);
+      const double sum = kKernelNorm1D * inv_h * sw;              // rho(h_a)
+      const double dsum = -kKernelNorm1D * inv_h * inv_h * swd;   // d rho / dh
       rho[a] = sum;
-      const double target = eta * m[a] / ha;
+      const double target = eta * m[a] * inv_h;
       const double f = sum - target;
-      const double df = dsum + target / ha;
+      const double df = dsum + target * inv_h;
       // Newton where f is increasing; otherwise the fixed-point update h = eta m / rho
       double h_new = (df > 0.0) ? ha - f / df : (sum > 0.0 ? target * ha / sum : 2.0 * ha);
       h_new = std::clamp(h_new, 0.7 * ha, 1.5 * ha);  // keep Newton inside its basin
-      const double change = std::abs(h_new - ha) / ha;
+      const double change = std::abs(h_new - ha) * inv_h;
       it.max_rel_change = std::max(it.max_rel_change, change);
-      h[a] = h_new;
       if (change < tolerance) {
-        done[a] = 1;
+        done[a] = 1;  // h_a kept: rho[a] is the density at this h (rho h = eta m to tolerance)
       } else {
+        h[a] = h_new;
         all = false;
       }
     }
@@ -55,14 +68,6 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
     }
   }
   if (it.iterations > max_iterations) it.iterations = max_iterations;
-  // final density with the final h (consistent pair rho(h), h = eta m / rho to the tolerance)
-  for (size_t a = 0; a < n; ++a) {
-    const double r = kKernelSupport * h[a];
-    double sum = 0.0;
-    for (size_t b = a; b < n && z[b] - z[a] < r; ++b) sum += m[b] * kernel(z[a] - z[b], h[a]);
-    for (size_t b = a; b-- > 0 && z[a] - z[b] < r;) sum += m[b] * kernel(z[a] - z[b], h[a]);
-    rho[a] = sum;
-  }
   return it;
 }
 
@@ -70,8 +75,9 @@ void density_at(const std::vector<double>& x, const std::vector<double>& h_x,
                 const std::vector<double>& z_src, const std::vector<double>& m_src,
                 std::vector<double>& out) {
   out.resize(x.size());
+  SortedWalker walk(z_src);
   for (size_t k = 0; k < x.size(); ++k) {
-    const auto [lo, hi] = range_within(z_src, x[k], kKernelSupport * h_x[k]);
+    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
     double sum = 0.0;
     for (size_t b = lo; b < hi; ++b) sum += m_src[b] * kernel(x[k] - z_src[b], h_x[k]);
     out[k] = sum;
@@ -82,8 +88,9 @@ void interpolate_smoothing_length(const std::vector<double>& x, const std::vecto
                                   const std::vector<double>& h_src, std::vector<double>& h_x) {
   h_x.resize(x.size());
   const size_t n = z_src.size();
+  SortedWalker walk(z_src);
   for (size_t k = 0; k < x.size(); ++k) {
-    const size_t j = size_t(std::lower_bound(z_src.begin(), z_src.end(), x[k]) - z_src.begin());
+    const size_t j = walk.lower_bound(x[k]);
     if (j == 0) {
       h_x[k] = h_src.front();
     } else if (j >= n) {

@@ -34,8 +34,9 @@ void neutral_velocity_at(const std::vector<double>& x, const std::vector<double>
                          const std::vector<double>& rho_n, const std::vector<double>& v_n,
                          std::vector<double>& out) {
   out.resize(x.size());
+  SortedWalker walk(z_n);
   for (size_t k = 0; k < x.size(); ++k) {
-    const auto [lo, hi] = range_within(z_n, x[k], kKernelSupport * h_x[k]);
+    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
     double sum = 0.0, shepard = 0.0;
     for (size_t b = lo; b < hi; ++b) {
       const double w = m_n[b] / rho_n[b] * kernel(x[k] - z_n[b], h_x[k]);
@@ -43,6 +44,29 @@ void neutral_velocity_at(const std::vector<double>& x, const std::vector<double>
       shepard += w;
     }
     out[k] = shepard > 0.0 ? sum / shepard : 0.0;
+  }
+}
+
+void neutral_density_and_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
+                                     const std::vector<double>& z_n, const std::vector<double>& m_n,
+                                     const std::vector<double>& rho_n,
+                                     const std::vector<double>& v_n, std::vector<double>& rho_out,
+                                     std::vector<double>& v_out) {
+  rho_out.resize(x.size());
+  v_out.resize(x.size());
+  SortedWalker walk(z_n);
+  for (size_t k = 0; k < x.size(); ++k) {
+    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
+    double rho = 0.0, sum = 0.0, shepard = 0.0;
+    for (size_t b = lo; b < hi; ++b) {
+      const double W = kernel(x[k] - z_n[b], h_x[k]);
+      rho += m_n[b] * W;
+      const double w = m_n[b] / rho_n[b] * W;
+      sum += w * v_n[b];
+      shepard += w;
+    }
+    rho_out[k] = rho;
+    v_out[k] = shepard > 0.0 ? sum / shepard : 0.0;
   }
 }
 
@@ -125,9 +149,11 @@ void interpolate_from_nearest(const std::vector<double>& x, const std::vector<do
   out.resize(x.size());
   const size_t n = z.size();
   const size_t k = std::min<size_t>(size_t(points), n);
+  SortedWalker walk(z);
   for (size_t q = 0; q < x.size(); ++q) {
     // window of the k nearest: grow from the nearest index toward the closer side
-    size_t lo = nearest_index(z, x[q]), hi = lo + 1;
+    const size_t nearest = walk.nearest(x[q]);
+    size_t lo = nearest, hi = lo + 1;
     while (hi - lo < k) {
       if (lo == 0) {
         ++hi;
@@ -144,7 +170,7 @@ void interpolate_from_nearest(const std::vector<double>& x, const std::vector<do
     bool distinct = true;
     for (size_t i = lo + 1; i < hi; ++i)
       if (z[i] == z[i - 1]) distinct = false;
-    if (!distinct) m = 1, lo = nearest_index(z, x[q]);
+    if (!distinct) m = 1, lo = nearest;
     out[q] = neville(&z[lo], &f[lo], m, x[q]);
   }
 }

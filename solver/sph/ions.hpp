@@ -39,6 +39,13 @@ void neutral_velocity_at(const std::vector<double>& x, const std::vector<double>
                          const std::vector<double>& z_n, const std::vector<double>& m_n,
                          const std::vector<double>& rho_n, const std::vector<double>& v_n,
                          std::vector<double>& out);
+// Both in one pass over the neutral neighbours: rho_out as density_at (density.hpp), v_out as
+// neutral_velocity_at.
+void neutral_density_and_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
+                                     const std::vector<double>& z_n, const std::vector<double>& m_n,
+                                     const std::vector<double>& rho_n,
+                                     const std::vector<double>& v_n, std::vector<double>& rho_out,
+                                     std::vector<double>& v_out);
 
 enum class DriftFormula { Eq24, Eq23 };
 

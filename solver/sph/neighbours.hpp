@@ -23,6 +23,43 @@ std::pair<size_t, size_t> range_within(const std::vector<double>& z_sorted, doub
 // Index of the element of sorted z nearest to x.
 size_t nearest_index(const std::vector<double>& z_sorted, double x);
 
+// The same ranges and bounds for a sequence of queries, found by walking from the previous
+// answer instead of by binary search: O(1) amortised per query when the queries come in
+// sorted order (as the particles do), correct (only slower) in any order.
+class SortedWalker {
+ public:
+  explicit SortedWalker(const std::vector<double>& z_sorted) : z_(z_sorted) {}
+  // as range_within(z_sorted, x, r)
+  std::pair<size_t, size_t> range_within(double x, double r) {
+    const size_t n = z_.size();
+    const double a = x - r, b = x + r;
+    while (lo_ > 0 && z_[lo_ - 1] > a) --lo_;
+    while (lo_ < n && z_[lo_] <= a) ++lo_;
+    if (hi_ < lo_) hi_ = lo_;
+    while (hi_ > lo_ && z_[hi_ - 1] >= b) --hi_;
+    while (hi_ < n && z_[hi_] < b) ++hi_;
+    return {lo_, hi_};
+  }
+  // first index with z >= x (std::lower_bound)
+  size_t lower_bound(double x) {
+    const size_t n = z_.size();
+    while (at_ > 0 && z_[at_ - 1] >= x) --at_;
+    while (at_ < n && z_[at_] < x) ++at_;
+    return at_;
+  }
+  // as nearest_index(z_sorted, x)
+  size_t nearest(double x) {
+    const size_t j = lower_bound(x);
+    if (j == 0) return 0;
+    if (j >= z_.size()) return z_.size() - 1;
+    return (x - z_[j - 1] <= z_[j] - x) ? j - 1 : j;
+  }
+
+ private:
+  const std::vector<double>& z_;
+  size_t lo_ = 0, hi_ = 0, at_ = 0;
+};
+
 // Visits every pair (i < j) of one sorted species closer than 2 max(h_i, h_j) exactly once,
 // as f(i, j, z_i - z_j). A pair inside 2 h_i is visited from i walking right; a pair inside
 // 2 h_j only is visited from j walking left. Both walks stop at the first particle beyond

@@ -258,13 +258,28 @@ void SphSolver::extrapolate_boundary_field() {
 
 void SphSolver::compute_state() {
   sort_species();
-  const double a = cfg_.sound_speed;
-  // neutrals: density by summation, adaptive h
+  compute_neutral_density();
+  compute_ion_state();
+  compute_neutral_forces();
+  compute_timestep_terms();
+  check_finite();
+}
+
+// Neutral density by summation with adaptive h (density.hpp).
+void SphSolver::compute_neutral_density() {
   const SmoothingIteration it = density_and_smoothing_length(n_.z, n_.mass, n_.h, n_.rho,
                                                              cfg_.eta, cfg_.h_tolerance);
   if (!it.converged)
     throw std::runtime_error("sph: the neutral smoothing-length iteration did not converge (last "
                              "relative change " + fmt(it.max_rel_change) + ")");
+}
+
+// Everything on the ions for the current positions of both species (both sorted): cross
+// smoothing lengths, bared and escaping ions, boundary ions, frozen field, neutral density at
+// the ions, rho_i (eq. 2), masses (eq. 22), neutral velocity at the ions and the drift
+// (eq. 24/23), ion velocity (eq. 26). The RKL2 stages call this alone (neutrals held).
+void SphSolver::compute_ion_state() {
+  const double a = cfg_.sound_speed;
   // ions: smoothing length for the neutral neighbours; bared ions before the sums
   interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
   // bared ions leave the layer (their flux is booked as escaped); envelope ions freeze in
@@ -281,7 +296,9 @@ void SphSolver::compute_state() {
   // frozen-in field on the ions
   frozen_field(i_.z, i_.flux, i_.h, i_.number, i_.B, cfg_.eta, cfg_.h_tolerance);
   // neutral density at the ions, ion density eq. (2), ion masses eq. (22)
-  density_at(i_.z, i_.h_cross, n_.z, n_.mass, i_.rho_n);
+  // neutral density at the ions, and the eq. (26) first term (Shepard-normalised)
+  neutral_density_and_velocity_at(i_.z, i_.h_cross, n_.z, n_.mass, n_.rho, n_.v, i_.rho_n,
+                                  i_.v_neutral);
   for (size_t k = 0; k < i_.size(); ++k) {
     i_.rho_n[k] = std::max(i_.rho_n[k], rho_floor_);
     i_.rho_i[k] = ion_density(i_.rho_n[k], cfg_.ion_c, cfg_.ion_c_prime);
@@ -291,7 +308,6 @@ void SphSolver::compute_state() {
     if (!is_cloud(i_.flag[k])) i_.mass[k] = i_.rho_i[k] / i_.number[k];
   update_ion_masses(i_.z, i_.h, i_.rho_i, i_.mass, i_.rho_sum);
   // eq. (26) first term; drift eq. (24) or (23)
-  neutral_velocity_at(i_.z, i_.h_cross, n_.z, n_.mass, n_.rho, n_.v, i_.v_neutral);
   DriftInputs din;
   din.gamma_ad = cfg_.gamma_ad;
   din.mu0 = kMu0;
@@ -307,6 +323,12 @@ void SphSolver::compute_state() {
                              "the boundary extrapolation has nothing to start from");
   for (size_t k = 0; k < i_.size(); ++k)
     i_.v[k] = i_.v_neutral[k] + (cfg_.drift && is_cloud(i_.flag[k]) ? i_.vd[k] : 0.0);  // (26)
+}
+
+// Neutral accelerations: drift at the neutrals (Neville), drag, pressure + viscosity, gravity
+// eq. (25), boundary-neutral extrapolation.
+void SphSolver::compute_neutral_forces() {
+  const double a = cfg_.sound_speed;
   // neutrals: drift by Neville interpolation from the nearest ions, drag, pressure, gravity
   interpolate_from_nearest(n_.z, i_.z, i_.vd, cfg_.neville_points, n_.vd);
   for (size_t k = 0; k < n_.size(); ++k) {
@@ -323,6 +345,10 @@ void SphSolver::compute_state() {
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag, bn_order);
   for (size_t k = 0; k < n_.size(); ++k)
     n_.acc[k] = n_.acc_pressure[k] + n_.acc_drag[k] + n_.acc_gravity[k];
+}
+
+void SphSolver::compute_timestep_terms() {
+  const double a = cfg_.sound_speed;
   // time-step terms, eq. (27) (+ the diffusion-mode limits)
   TimestepTerms t;
   t.paper_mode = cfg_.timestep == TimestepMode::Paper;
@@ -350,7 +376,6 @@ void SphSolver::compute_state() {
     }
   }
   terms_ = t;
-  check_finite();
 }
 
 void SphSolver::check_finite() const {
@@ -408,7 +433,9 @@ void SphSolver::drift_ions_rkl2(double dt) {
         if (i_.flag[k] == std::uint8_t(Flag::Boundary)) continue;
         i_.z[k] = y[size_t(rkl2_slot_[size_t(i_.id[k])])];
       }
-      compute_state();
+      // the neutrals are held over the drift: only the ion state changes
+      if (sorting_permutation(i_.z, perm_)) i_.permute(perm_, scratch_);
+      compute_ion_state();
     }
     first = false;
     rate_of_state(out);
@@ -439,12 +466,16 @@ double SphSolver::step(double dt_max) {
     else drift(i_.z, i_.v_neutral, dt);
     i_.v_prev = i_.v_neutral;
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+    if (cfg_.drift) {
+      // the ion state at the carried positions starts the drift; the neutral forces are
+      // evaluated once, after it
+      sort_species();
+      compute_neutral_density();
+      compute_ion_state();
+      drift_ions_rkl2(dt);
+    }
     compute_state();
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-    if (cfg_.drift) {
-      drift_ions_rkl2(dt);
-      compute_state();
-    }
   } else if (cfg_.integrator == Integrator::Kdk) {
     // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];

@@ -40,7 +40,7 @@ struct SphConfig {
   double cloud_edge = 4.5, boundary_depth = 4.0;
   long max_steps = 20000000;
   double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first
-  double relax_dynamical_times = 10.0;  // damped relaxation before t = 0
+  double relax_dynamical_times = 2.0;   // damped relaxation before t = 0
   bool sqrt_density_placement = true;    // particle spacing ~ rho^{-1/2} (else equal mass)
   bool gradient_correction = true;       // normalised field gradient in the drift
   enum class BoundaryField { Constant, Alpha, Envelope };
@@ -112,7 +112,11 @@ class SphSolver final : public Solver {
  private:
   void set_up();
   void relax();
-  void compute_state();
+  void compute_state();           // sort, then all of the below
+  void compute_neutral_density();
+  void compute_ion_state();
+  void compute_neutral_forces();
+  void compute_timestep_terms();
   void sort_species();
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();

@@ -2,6 +2,7 @@
 // boundary extrapolation and the classification of bared / envelope ions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -113,6 +114,28 @@ TEST(Neighbours, PairsMatchBruteForceAndSortRestoresOrder) {
   const auto [lo, hi] = range_within(zs, 0.5, 0.1);
   for (size_t k = 0; k < size_t(n); ++k)
     EXPECT_EQ(k >= lo && k < hi, std::abs(zs[k] - 0.5) < 0.1) << k;
+}
+
+TEST(Neighbours, SortedWalkerAgreesWithBinarySearchInAnyQueryOrder) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> z(300);
+  for (double& v : z) v = u(rng);
+  std::sort(z.begin(), z.end());
+  z[100] = z[101];  // a tie
+  std::vector<double> x(500), r(500);
+  for (size_t k = 0; k < x.size(); ++k) x[k] = -0.1 + 1.2 * u(rng), r[k] = 0.05 * u(rng);
+  x[7] = z[100];
+  for (bool sorted : {false, true}) {
+    if (sorted) std::sort(x.begin(), x.end());
+    SortedWalker walk(z);
+    for (size_t k = 0; k < x.size(); ++k) {
+      EXPECT_EQ(walk.range_within(x[k], r[k]), range_within(z, x[k], r[k])) << k;
+      EXPECT_EQ(walk.lower_bound(x[k]),
+                size_t(std::lower_bound(z.begin(), z.end(), x[k]) - z.begin())) << k;
+      EXPECT_EQ(walk.nearest(x[k]), nearest_index(z, x[k])) << k;
+    }
+  }
 }
 
 TEST(Neville, ReproducesPolynomialsAndInterpolatesNearest) {
