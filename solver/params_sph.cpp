@@ -21,12 +21,13 @@ std::vector<ParamSpec> sph_param_specs() {
       {"sph_gradient_correction", "1", K::Boolean, 1, 0, 1,
        "normalise the field gradient of the drift by the SPH estimate of dz/dz (exact for a "
        "linear B^2, also at free edges); false: eqs. (23)-(24) as printed", "sph"},
-      {"sph_timestep", "1", K::Choice, 2, 0, 2,
+      {"sph_timestep", "1", K::Choice, 2, 0, 3,
        "time step: paper = eq. (27) with the ion Alfven term; diffusion = eq. (27) without it "
        "plus the explicit ambipolar limit h^2/2D and the neutral magnetosonic limit; rkl2 = "
        "the hydrodynamic terms only, the ion drift super-time-stepped over the step (RKL2, "
-       "Meyer, Balsara & Aslam 2014)", "sph",
-       {"paper", "diffusion", "rkl2"}},
+       "Meyer, Balsara & Aslam 2014); courant = eq. (27) without the ion Alfven term and "
+       "without the diffusion limit (unstable: detected and stopped, a hard case)", "sph",
+       {"paper", "diffusion", "rkl2", "courant"}},
       {"sph_courant", "1", K::Real, 0.8, 1e-3, 2.0, "Courant number C_cour of eq. (27)", "sph"},
       {"sph_integrator", "1", K::Choice, 0, 0, 1,
        "kdk: second order (leapfrog neutrals, Adams-Bashforth 2 ions); simple: the paper's "

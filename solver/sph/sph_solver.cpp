@@ -13,6 +13,7 @@
 #include "solver/sph/forces.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
+#include "solver/sph/stability.hpp"
 
 namespace adl::sph {
 namespace {
@@ -49,7 +50,9 @@ SphConfig SphConfig::from(const Params& p) {
                                                             : DriftFormula::Eq24;
   const std::string ts = p.choice("sph_timestep");
   c.timestep = ts == "paper" ? TimestepMode::Paper
-               : ts == "rkl2" ? TimestepMode::Rkl2 : TimestepMode::Diffusion;
+               : ts == "rkl2"    ? TimestepMode::Rkl2
+               : ts == "courant" ? TimestepMode::Courant
+                                 : TimestepMode::Diffusion;
   c.integrator = p.choice("sph_integrator") == "simple" ? Integrator::Simple : Integrator::Kdk;
   c.courant = p.real("sph_courant");
   c.eta = p.real("sph_eta");
@@ -393,7 +396,8 @@ void SphSolver::check_finite() const {
 }
 
 double SphSolver::allowed_step(std::string* name) const {
-  if (cfg_.timestep == TimestepMode::Rkl2) return cfg_.courant * terms_.hydrodynamic(name);
+  if (cfg_.timestep == TimestepMode::Rkl2 || cfg_.timestep == TimestepMode::Courant)
+    return cfg_.courant * terms_.hydrodynamic(name);
   return cfg_.courant * terms_.smallest(name);
 }
 
@@ -521,6 +525,17 @@ void SphSolver::advance_to(double t_tilde) {
     }
     step(target - t_);
     report_progress(time());
+    // an unstable ambipolar step shows as B overshooting back and forth, more every step
+    oscillation_.observe(i_.id, i_.B, i_.flag);
+    if (oscillation_.unstable())
+      throw std::runtime_error(
+          "sph: unstable ambipolar drift at t~ = " + fmt(time()) + " (step " +
+          std::to_string(steps_) + "): the field of ion " + std::to_string(oscillation_.ion()) +
+          " has overshot back and forth " + std::to_string(oscillation_.steps()) +
+          " steps in a row, growing x" + fmt(oscillation_.growth()) + " (last change " +
+          fmt(oscillation_.relative_change()) + " of B); the step " +
+          fmt(dt_prev_ * to_tilde_time_) + " t~ is " + fmt(dt_prev_ / terms_.diffusion) +
+          " x the explicit diffusion limit h^2/2D: use sph_timestep=diffusion or rkl2");
     // a collapsing step is a failing run: stop with the cause instead of grinding on
     std::string name;
     const double dt_now = allowed_step(&name);

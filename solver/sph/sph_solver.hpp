@@ -19,6 +19,7 @@
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
 #include "solver/sph/particles.hpp"
+#include "solver/sph/stability.hpp"
 #include "solver/sph/timestep.hpp"
 #include "solver/units.hpp"
 
@@ -152,6 +153,7 @@ class SphSolver final : public Solver {
   std::vector<double> rkl2_z_;      // drifting-ion (cloud + envelope) positions
   std::vector<long> rkl2_slot_;     // ion id -> index into rkl2_z_ (-1: not drifting)
   long rkl2_stages_ = 0;
+  OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
 };
 
 }  // namespace adl::sph

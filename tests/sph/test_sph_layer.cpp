@@ -274,3 +274,27 @@ TEST(SphLayer, HardCaseAlpha4) {
   const double t_end = 5.65e4 * si::yr / p.tilde_units().time;
   run_hard_case(p, t_end, "alpha0 = 4");
 }
+
+TEST(SphLayer, HardCaseWithoutTheDiffusionLimitIsDetectedAsUnstable) {
+  // Issue 7: eq. (27) without the ion Alfven term and without the explicit diffusion limit
+  // (sph_timestep=courant) steps the drift past h^2/2D; the run must stop naming the cause
+  // instead of writing garbage. Measured: N = 1000 stops at step 12 (t~ = 0.022).
+  Params p = layer_params(1000);
+  p.set("sph_timestep", std::string("courant"));
+  sph::SphSolver s(p);
+  try {
+    s.advance_to(1.0);
+    FAIL() << "expected the instability to be detected";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    std::printf("courant mode, N = 1000: %s\n", msg.c_str());
+    EXPECT_NE(msg.find("unstable ambipolar drift"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("explicit diffusion limit"), std::string::npos) << msg;
+    EXPECT_LT(s.steps(), 100);
+  }
+  // the same case with the limit (sph_timestep=diffusion) runs on, no alarm
+  p.set("sph_timestep", std::string("diffusion"));
+  sph::SphSolver ok(p);
+  ok.advance_to(0.05);
+  EXPECT_TRUE(std::isfinite(ok.diagnostics().get("B_c")));
+}
