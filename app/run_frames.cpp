@@ -71,6 +71,14 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
   f.particles.shaded = {{-zmax, -edge}, {edge, zmax}};
   render::ParticleRow ions = particle_row(s.ion_table(), "ions", render::palette::vermillion, z_scale);
   if (ion_trails) ion_trails->update(ions);
+  // ions that left the layer in the last 0.05 t~: marked where they left (they are no longer
+  // particles of the run; the events keep time, id and place)
+  constexpr double kEscapeMarkerWindow = 0.05;  // t~
+  for (const auto& e : s.bared_events())
+    if (e.t_tilde > now.t_tilde - kEscapeMarkerWindow) {
+      ions.z.push_back(e.z_tilde * z_scale);
+      ions.flags.push_back(render::kParticleEscaped);
+    }
   f.particles.rows = {ions, particle_row(s.neutral_table(), "neutrals", render::palette::blue, z_scale)};
   f.hud_title = "sph state";
   f.hud = hud_lines(now.t_tilde, d, first, params);
