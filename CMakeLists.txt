@@ -38,6 +38,17 @@ foreach(module sph grid)
   endif()
 endforeach()
 
+# OpenMP on the SPH's per-particle (gather) loops; each particle's sum keeps its order, so
+# results are bit-identical for any thread count (parameter sph_threads, default 1).
+option(ADL_OPENMP "OpenMP on the SPH particle loops" ON)
+if(ADL_OPENMP AND TARGET adl_sph)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(adl_sph PUBLIC OpenMP::OpenMP_CXX)
+    target_compile_definitions(adl_sph PUBLIC ADL_HAVE_OPENMP)
+  endif()
+endif()
+
 # --- render/: drawing only, knows no physics ---------------------------------
 file(GLOB_RECURSE ADL_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
 if(ADL_RENDER_SOURCES)

@@ -5,6 +5,7 @@
 
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
+#include "solver/sph/threads.hpp"
 
 namespace adl::sph {
 
@@ -15,11 +16,13 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
   const size_t n = z.size();
   rho.resize(n);
   SmoothingIteration it;
-  static thread_local std::vector<char> done;  // no allocation per call in the step loop
-  done.assign(n, 0);
+  static thread_local std::vector<char> done_buffer;  // no allocation per call in the step loop
+  done_buffer.assign(n, 0);
+  char* const done = done_buffer.data();  // the calling thread's buffer, shared by the loop
   for (it.iterations = 1; it.iterations <= max_iterations; ++it.iterations) {
-    it.max_rel_change = 0.0;
+    double max_change = 0.0;
     bool all = true;
+#pragma omp parallel for schedule(static) num_threads(particle_threads()) reduction(max : max_change) reduction(&& : all)
     for (size_t a = 0; a < n; ++a) {
       if (done[a]) continue;
       const double ha = h[a], inv_h = 1.0 / ha;
@@ -54,7 +57,7 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
       double h_new = (df > 0.0) ? ha - f / df : (sum > 0.0 ? target * ha / sum : 2.0 * ha);
       h_new = std::clamp(h_new, 0.7 * ha, 1.5 * ha);  // keep Newton inside its basin
       const double change = std::abs(h_new - ha) * inv_h;
-      it.max_rel_change = std::max(it.max_rel_change, change);
+      max_change = std::max(max_change, change);
       if (change < tolerance) {
         done[a] = 1;  // h_a kept: rho[a] is the density at this h (rho h = eta m to tolerance)
       } else {
@@ -62,6 +65,7 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
         all = false;
       }
     }
+    it.max_rel_change = max_change;
     if (all) {
       it.converged = true;
       break;
@@ -75,12 +79,16 @@ void density_at(const std::vector<double>& x, const std::vector<double>& h_x,
                 const std::vector<double>& z_src, const std::vector<double>& m_src,
                 std::vector<double>& out) {
   out.resize(x.size());
-  SortedWalker walk(z_src);
-  for (size_t k = 0; k < x.size(); ++k) {
-    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
-    double sum = 0.0;
-    for (size_t b = lo; b < hi; ++b) sum += m_src[b] * kernel(x[k] - z_src[b], h_x[k]);
-    out[k] = sum;
+#pragma omp parallel num_threads(particle_threads())
+  {
+    SortedWalker walk(z_src);  // one per thread: same ranges, walked from the thread's chunk
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < x.size(); ++k) {
+      const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
+      double sum = 0.0;
+      for (size_t b = lo; b < hi; ++b) sum += m_src[b] * kernel(x[k] - z_src[b], h_x[k]);
+      out[k] = sum;
+    }
   }
 }
 
@@ -88,16 +96,20 @@ void interpolate_smoothing_length(const std::vector<double>& x, const std::vecto
                                   const std::vector<double>& h_src, std::vector<double>& h_x) {
   h_x.resize(x.size());
   const size_t n = z_src.size();
-  SortedWalker walk(z_src);
-  for (size_t k = 0; k < x.size(); ++k) {
-    const size_t j = walk.lower_bound(x[k]);
-    if (j == 0) {
-      h_x[k] = h_src.front();
-    } else if (j >= n) {
-      h_x[k] = h_src.back();
-    } else {
-      const double f = (x[k] - z_src[j - 1]) / (z_src[j] - z_src[j - 1]);
-      h_x[k] = h_src[j - 1] + f * (h_src[j] - h_src[j - 1]);
+#pragma omp parallel num_threads(particle_threads())
+  {
+    SortedWalker walk(z_src);  // one per thread
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < x.size(); ++k) {
+      const size_t j = walk.lower_bound(x[k]);
+      if (j == 0) {
+        h_x[k] = h_src.front();
+      } else if (j >= n) {
+        h_x[k] = h_src.back();
+      } else {
+        const double f = (x[k] - z_src[j - 1]) / (z_src[j] - z_src[j - 1]);
+        h_x[k] = h_src[j - 1] + f * (h_src[j] - h_src[j - 1]);
+      }
     }
   }
 }

@@ -7,6 +7,7 @@
 #include "solver/sph/density.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
+#include "solver/sph/threads.hpp"
 
 namespace adl::sph {
 
@@ -54,19 +55,23 @@ void neutral_density_and_velocity_at(const std::vector<double>& x, const std::ve
                                      std::vector<double>& v_out) {
   rho_out.resize(x.size());
   v_out.resize(x.size());
-  SortedWalker walk(z_n);
-  for (size_t k = 0; k < x.size(); ++k) {
-    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
-    double rho = 0.0, sum = 0.0, shepard = 0.0;
-    for (size_t b = lo; b < hi; ++b) {
-      const double W = kernel(x[k] - z_n[b], h_x[k]);
-      rho += m_n[b] * W;
-      const double w = m_n[b] / rho_n[b] * W;
-      sum += w * v_n[b];
-      shepard += w;
+#pragma omp parallel num_threads(particle_threads())
+  {
+    SortedWalker walk(z_n);  // one per thread
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < x.size(); ++k) {
+      const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
+      double rho = 0.0, sum = 0.0, shepard = 0.0;
+      for (size_t b = lo; b < hi; ++b) {
+        const double W = kernel(x[k] - z_n[b], h_x[k]);
+        rho += m_n[b] * W;
+        const double w = m_n[b] / rho_n[b] * W;
+        sum += w * v_n[b];
+        shepard += w;
+      }
+      rho_out[k] = rho;
+      v_out[k] = shepard > 0.0 ? sum / shepard : 0.0;
     }
-    rho_out[k] = rho;
-    v_out[k] = shepard > 0.0 ? sum / shepard : 0.0;
   }
 }
 
@@ -149,29 +154,33 @@ void interpolate_from_nearest(const std::vector<double>& x, const std::vector<do
   out.resize(x.size());
   const size_t n = z.size();
   const size_t k = std::min<size_t>(size_t(points), n);
-  SortedWalker walk(z);
-  for (size_t q = 0; q < x.size(); ++q) {
-    // window of the k nearest: grow from the nearest index toward the closer side
-    const size_t nearest = walk.nearest(x[q]);
-    size_t lo = nearest, hi = lo + 1;
-    while (hi - lo < k) {
-      if (lo == 0) {
-        ++hi;
-      } else if (hi == n) {
-        --lo;
-      } else if (x[q] - z[lo - 1] <= z[hi] - x[q]) {
-        --lo;
-      } else {
-        ++hi;
+#pragma omp parallel num_threads(particle_threads())
+  {
+    SortedWalker walk(z);  // one per thread
+#pragma omp for schedule(static)
+    for (size_t q = 0; q < x.size(); ++q) {
+      // window of the k nearest: grow from the nearest index toward the closer side
+      const size_t nearest = walk.nearest(x[q]);
+      size_t lo = nearest, hi = lo + 1;
+      while (hi - lo < k) {
+        if (lo == 0) {
+          ++hi;
+        } else if (hi == n) {
+          --lo;
+        } else if (x[q] - z[lo - 1] <= z[hi] - x[q]) {
+          --lo;
+        } else {
+          ++hi;
+        }
       }
+      // coincident ions would make the polynomial singular: fall back to fewer points
+      int m = int(hi - lo);
+      bool distinct = true;
+      for (size_t i = lo + 1; i < hi; ++i)
+        if (z[i] == z[i - 1]) distinct = false;
+      if (!distinct) m = 1, lo = nearest;
+      out[q] = neville(&z[lo], &f[lo], m, x[q]);
     }
-    // coincident ions would make the polynomial singular: fall back to fewer points
-    int m = int(hi - lo);
-    bool distinct = true;
-    for (size_t i = lo + 1; i < hi; ++i)
-      if (z[i] == z[i - 1]) distinct = false;
-    if (!distinct) m = 1, lo = nearest;
-    out[q] = neville(&z[lo], &f[lo], m, x[q]);
   }
 }
 

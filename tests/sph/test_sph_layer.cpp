@@ -15,6 +15,7 @@
 #include "solver/grid/grid_solver.hpp"
 #include "solver/norms.hpp"
 #include "solver/sph/sph_solver.hpp"
+#include "solver/sph/threads.hpp"
 
 using namespace adl;
 
@@ -297,4 +298,27 @@ TEST(SphLayer, HardCaseWithoutTheDiffusionLimitIsDetectedAsUnstable) {
   sph::SphSolver ok(p);
   ok.advance_to(0.05);
   EXPECT_TRUE(std::isfinite(ok.diagnostics().get("B_c")));
+}
+
+TEST(SphLayer, ResultIndependentOfTheThreadCount) {
+  // Issue 7: OpenMP on the particle loops, the result independent of the thread count.
+  if (!sph::have_openmp()) GTEST_SKIP() << "built without OpenMP (ADL_OPENMP=OFF)";
+  // small and short: with the suite's other tests on the same 2 cores, extra threads wait
+  Params p = layer_params(400);
+  std::vector<Profile> out;
+  for (int threads : {1, 2}) {
+    sph::set_particle_threads(threads);
+    sph::SphSolver s(p);
+    s.advance_to(0.03);
+    out.push_back(s.profile());
+  }
+  sph::set_particle_threads(1);
+  for (size_t k = 1; k < out.size(); ++k) {
+    ASSERT_EQ(out[k].z.size(), out[0].z.size());
+    for (size_t j = 0; j < out[0].z.size(); ++j) {
+      ASSERT_EQ(out[k].z[j], out[0].z[j]) << k << " " << j;  // bit-identical
+      ASSERT_EQ(out[k].B[j], out[0].B[j]) << k << " " << j;
+      ASSERT_EQ(out[k].rho[j], out[0].rho[j]) << k << " " << j;
+    }
+  }
 }
