@@ -21,7 +21,7 @@ void apply_small(std::vector<T>& a, const std::vector<size_t>& perm) {
 
 void Neutrals::resize(size_t n) {
   for (auto* a : {&z, &v, &v_half, &mass, &h, &rho, &acc, &acc_pressure, &acc_drag, &acc_gravity, &sigma,
-                  &vd, &rho_i, &B})
+                  &vd, &rho_i, &B, &u, &dudt})
     a->assign(n, 0.0);
   flag.assign(n, std::uint8_t(Flag::Cloud));
   id.assign(n, 0);
@@ -29,7 +29,7 @@ void Neutrals::resize(size_t n) {
 
 void Neutrals::permute(const std::vector<size_t>& perm, std::vector<double>& s) {
   for (auto* a : {&z, &v, &v_half, &mass, &h, &rho, &acc, &acc_pressure, &acc_drag, &acc_gravity, &sigma,
-                  &vd, &rho_i, &B})
+                  &vd, &rho_i, &B, &u, &dudt})
     apply(*a, perm, s);
   apply_small(flag, perm);
   apply_small(id, perm);

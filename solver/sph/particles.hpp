@@ -27,6 +27,8 @@ struct Neutrals {
   std::vector<double> vd;                  // drift velocity interpolated from the ions
   std::vector<double> rho_i;               // ion density, eq. (2)
   std::vector<double> B;                   // field interpolated from the ions (output)
+  std::vector<double> u;                   // specific internal energy (energy equation on)
+  std::vector<double> dudt;                // its adiabatic rate, pressure_energy_rates
   std::vector<std::uint8_t> flag;
   std::vector<long> id;
   size_t size() const { return z.size(); }

@@ -10,6 +10,7 @@
 
 #include "solver/sph/boundaries.hpp"
 #include "solver/sph/density.hpp"
+#include "solver/sph/energy.hpp"
 #include "solver/sph/forces.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
@@ -73,6 +74,8 @@ SphConfig SphConfig::from(const Params& p) {
   c.gradient_correction = p.boolean("sph_gradient_correction");
   c.sqrt_density_placement = p.choice("sph_placement") == "sqrt_density";
   c.min_dt_ratio = p.real("sph_min_dt_ratio");
+  c.energy = p.boolean("energy_equation");
+  c.thermal = thermal::ThermalConfig::from(p);
   return c;
 }
 
@@ -82,6 +85,9 @@ SphSolver::SphSolver(const SphConfig& config) : cfg_(config) {
   to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
   set_up();
   if (cfg_.relax_dynamical_times > 0.0) relax();
+  // a perturbation of the relaxed equilibrium (tests: the layer breathes)
+  if (cfg_.energy && cfg_.initial_u_factor != 1.0)
+    for (double& u : n_.u) u *= cfg_.initial_u_factor;
   compute_state();
   rho_c_first_ = central_density() * cfg_.code.density / cfg_.tilde.density;
 }
@@ -158,6 +164,13 @@ void SphSolver::set_up() {
     const double B = std::sqrt(2.0 * cfg_.alpha0 * kMu0) * a * std::sqrt(n_.rho[k]);
     i_.flux[k] = B / i_.number[k];
     i_.mass[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime) / i_.number[k];
+  }
+  // energy equation: u of the isothermal layer's pressure p = a^2 rho, so the start is the
+  // same equilibrium (p = (gamma - 1) rho u)
+  if (cfg_.energy) {
+    const double u0 = a * a / (cfg_.thermal.gamma - 1.0);
+    std::fill(n_.u.begin(), n_.u.end(), u0);
+    std::fill(n_.dudt.begin(), n_.dudt.end(), 0.0);
   }
   // the boundary ions are rebuilt at every evaluation (rebuild_boundary_ions)
   std::vector<char> keep(i_.size());
@@ -261,6 +274,7 @@ void SphSolver::extrapolate_boundary_field() {
 
 void SphSolver::compute_state() {
   sort_species();
+  if (cfg_.energy) set_boundary_energy();
   compute_neutral_density();
   compute_ion_state();
   compute_neutral_forces();
@@ -338,12 +352,22 @@ void SphSolver::compute_neutral_forces() {
     n_.rho_i[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime);
     n_.acc_drag[k] = cfg_.gamma_ad * n_.rho_i[k] * n_.vd[k];  // a_drag = gamma rho_i v_d
   }
-  pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
+  if (cfg_.energy) {  // p = (gamma - 1) rho u, symmetric form with du/dt (energy.hpp)
+    ideal_gas_eos(n_.rho, n_.u, cfg_.thermal.gamma, p_, c_);
+    pressure_energy_rates(n_.z, n_.v, n_.mass, n_.h, n_.rho, p_, c_, cfg_.viscosity,
+                          n_.acc_pressure, n_.dudt);
+  } else {
+    pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
+  }
   layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);  // sigma also for the outputs
   if (!cfg_.gravity) std::fill(n_.acc_gravity.begin(), n_.acc_gravity.end(), 0.0);
   // boundary neutrals: pressure and drag of the outermost cloud neutral (constant) or the
   // paper's linear extrapolation; gravity is their own
   const int bn_order = cfg_.boundary_linear ? 1 : 0;
+  if (cfg_.energy) {  // the forces' own accelerations, for the boundary work
+    acc_free_.resize(n_.size());
+    for (size_t k = 0; k < n_.size(); ++k) acc_free_[k] = n_.acc_pressure[k];
+  }
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure, bn_order);
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag, bn_order);
   for (size_t k = 0; k < n_.size(); ++k)
@@ -358,8 +382,10 @@ void SphSolver::compute_timestep_terms() {
   for (size_t k = 0; k < n_.size(); ++k) {
     const double h = n_.h[k];
     if (n_.v[k] != 0.0) t.include(t.velocity, h / std::abs(n_.v[k]));
-    t.include(t.sound, h / a);
+    t.include(t.sound, h / (cfg_.energy ? c_[k] : a));
   }
+  // energy equation: the per-particle sound speed at the ions for the magnetosonic term
+  if (cfg_.energy) interpolate_from_nearest(i_.z, n_.z, c_, cfg_.neville_points, c_ions_);
   for (size_t k = 0; k < i_.size(); ++k) {
     if (!is_cloud(i_.flag[k])) continue;
     const double h = std::min(i_.h[k], i_.h_cross[k]);
@@ -368,7 +394,8 @@ void SphSolver::compute_timestep_terms() {
     // limit), so only the neutral velocity at the ion limits the hydrodynamic step
     const double v_ion = cfg_.timestep == TimestepMode::Rkl2 ? i_.v_neutral[k] : i_.v[k];
     if (v_ion != 0.0) t.include(t.velocity, h / std::abs(v_ion));
-    t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(a * a + B2 / (kMu0 * i_.rho_n[k])));
+    const double cs = cfg_.energy ? std::max(c_ions_[k], 0.0) : a;
+    t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(cs * cs + B2 / (kMu0 * i_.rho_n[k])));
     if (cfg_.timestep == TimestepMode::Paper) {
       t.include(t.alfven_ion, h / std::sqrt(B2 / (kMu0 * i_.rho_i[k])));
     } else {
@@ -452,6 +479,114 @@ void SphSolver::drift_ions_rkl2(double dt) {
   rkl2_stages_ += s;
 }
 
+// ---- energy equation (eq. 28) -----------------------------------------------------------
+// u over dt: the adiabatic rate du/dt of the step's start (pressure_energy_rates, held), the
+// net cooling Omega(rho, u_new) implicit per particle (energy.hpp, backward Euler, any dt), at
+// the start's rho, rho_i and v_d. Ambipolar heating gamma_AD rho_i rho v_d^2 (W/m^3) from the
+// neutral's own rho_i and v_d (zero with the drift off: the ions then do not slip). The
+// radiated energy sum m Omega(u_new) dt is booked over every neutral.
+void SphSolver::advance_internal_energy(double dt) {
+  const CodeUnits& cu = cfg_.code;
+  const thermal::ThermalConfig& tc = cfg_.thermal;
+  const double cv = tc.specific_heat_v();
+  const double u_unit = cu.velocity * cu.velocity, omega_unit = u_unit / cu.time;
+  const double rho_unit = cu.density;
+  ad_w_m3_.assign(n_.size(), 0.0);
+  if (tc.ad && cfg_.drift) {
+    const double gad = cfg_.gamma_ad * cu.gamma_ad;  // m^3 kg^-1 s^-1
+    for (size_t k = 0; k < n_.size(); ++k)
+      ad_w_m3_[k] = thermal::ad_heating_si(gad, n_.rho_i[k] * rho_unit, n_.rho[k] * rho_unit,
+                                           n_.vd[k] * cu.velocity);
+  }
+  const bool any = tc.line || tc.gas_grain || tc.cr || (tc.ad && cfg_.drift);
+  const auto omega = [&](size_t k, double rho, double u) {
+    if (!any) return 0.0;
+    return thermal::net_cooling_per_mass(rho * rho_unit, u * u_unit / cv, ad_w_m3_[k], tc) /
+           omega_unit;
+  };
+  implicit_thermal_update(n_.u, n_.dudt, n_.rho, dt, omega, 1e-12 * n_.u[0] + 1e-300);
+  if (any) {
+    double r = 0.0;
+    for (size_t k = 0; k < n_.size(); ++k) r += n_.mass[k] * omega(k, n_.rho[k], n_.u[k]);
+    radiated_ += r * dt;
+  }
+}
+
+// Boundary neutrals: u of the outermost cloud neutral on their side (constant extrapolation,
+// as their accelerations by default), set after every sort; the change it makes to sum m u is
+// booked as boundary work.
+void SphSolver::set_boundary_energy() {
+  scratch_.assign(n_.u.begin(), n_.u.end());
+  extrapolate_from_cloud(n_.z, n_.flag, n_.u, 0);
+  for (size_t k = 0; k < n_.size(); ++k)
+    if (!is_cloud(n_.flag[k])) boundary_work_ += n_.mass[k] * (n_.u[k] - scratch_[k]);
+}
+
+double SphSolver::temperature_of(double u) const {
+  return u * cfg_.code.velocity * cfg_.code.velocity / cfg_.thermal.specific_heat_v();
+}
+
+LayerEnergy SphSolver::layer_energy(bool cloud_only) const {
+  LayerEnergy e;
+  for (size_t k = 0; k < n_.size(); ++k) {
+    if (cloud_only && !is_cloud(n_.flag[k])) continue;
+    e.kinetic += 0.5 * n_.mass[k] * n_.v[k] * n_.v[k];
+    e.thermal += n_.mass[k] * (cfg_.energy ? n_.u[k]
+                                           : cfg_.sound_speed * cfg_.sound_speed /
+                                                 (cfg_.thermal.gamma - 1.0));
+  }
+  // W = pi G sum_a sum_b m_a m_b |z_a - z_b| = 2 pi G sum_b m_b (z_b M_<b - S_<b), z sorted
+  std::vector<size_t> order(n_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (!std::is_sorted(n_.z.begin(), n_.z.end()))
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return n_.z[x] < n_.z[y]; });
+  double M = 0.0, S = 0.0, W = 0.0;
+  for (size_t k : order) {
+    W += n_.mass[k] * (n_.z[k] * M - S);
+    M += n_.mass[k];
+    S += n_.mass[k] * n_.z[k];
+  }
+  e.gravitational = cfg_.gravity ? 2.0 * si::pi * kG * W : 0.0;
+  for (size_t b = 0; b < i_.size(); ++b)
+    if (i_.flag[b] != std::uint8_t(Flag::Boundary))
+      e.magnetic += i_.B[b] * i_.B[b] / (2.0 * kMu0) * i_.mass[b] / i_.rho_i[b];
+  return e;
+}
+
+// Thermal fields at points of neutral density rho, temperature T, ion density rho_i and drift
+// v_d (code units but T in K), as fd_thermal outputs them: the rates by term (W/m^3), Field's
+// isobaric criterion with the magnetic force held fixed along the isobar (Gamma_AD / rho ~
+// rho^{-5/2}, as fd_thermal), the flag and the growth time (yr).
+void SphSolver::thermal_fields(const std::vector<double>& rho, const std::vector<double>& T,
+                               const std::vector<double>& rho_i, const std::vector<double>& vd,
+                               std::vector<std::pair<std::string, std::vector<double>>>& out) const {
+  const CodeUnits& cu = cfg_.code;
+  const thermal::ThermalConfig& tc = cfg_.thermal;
+  const size_t n = rho.size();
+  std::vector<double> line(n), gd(n), cr(n), ad(n), crit(n), unstable(n), growth(n);
+  const double gad = cfg_.gamma_ad * cu.gamma_ad;
+  for (size_t k = 0; k < n; ++k) {
+    const double r = rho[k] * cu.density;
+    const double a = (tc.ad && cfg_.drift)
+                         ? thermal::ad_heating_si(gad, rho_i[k] * cu.density, r, vd[k] * cu.velocity)
+                         : 0.0;
+    const thermal::Rates rt = thermal::rates(r, T[k], a, tc);
+    line[k] = rt.line, gd[k] = rt.gas_grain, cr[k] = rt.cr, ad[k] = rt.ad;
+    const double base = ion_density(r / cu.density, cfg_.ion_c, cfg_.ion_c_prime) * r;
+    auto om = [&](double rr, double tt) {
+      const double ri = ion_density(rr / cu.density, cfg_.ion_c, cfg_.ion_c_prime) * rr;
+      return thermal::net_cooling_per_mass(rr, tt, a * base / ri, tc);
+    };
+    crit[k] = thermal::isobaric_criterion(om, r, T[k]);
+    unstable[k] = crit[k] < 0.0 ? 1.0 : 0.0;
+    const double g = thermal::isobaric_growth_time(om, r, T[k], tc.specific_heat_p());
+    growth[k] = std::isfinite(g) ? g / si::yr : 0.0;
+  }
+  out = {{"T_K", T},           {"Lambda_line_W_m3", line}, {"Lambda_gd_W_m3", gd},
+         {"Gamma_CR_W_m3", cr}, {"Gamma_AD_W_m3", ad},      {"criterion", crit},
+         {"unstable", unstable}, {"growth_time_yr", growth}};
+}
+
 double SphSolver::step(double dt_max) {
   std::string name;
   double dt = allowed_step(&name);
@@ -459,6 +594,17 @@ double SphSolver::step(double dt_max) {
   if (dt_max < dt) dt = dt_max, limiter_ = name + " (shortened to the output time)";
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
+  if (cfg_.energy) {  // boundary work: the start velocity and assigned-minus-force acceleration
+    long max_id = 0;
+    for (long id : n_.id) max_id = std::max(max_id, id);
+    bw_v_.assign(size_t(max_id + 1), 0.0);
+    bw_d_.assign(size_t(max_id + 1), 0.0);
+    for (size_t k = 0; k < n_.size(); ++k) {
+      if (is_cloud(n_.flag[k])) continue;
+      bw_v_[size_t(n_.id[k])] = n_.v[k];
+      bw_d_[size_t(n_.id[k])] = n_.acc[k] - n_.acc_gravity[k] - acc_free_[k];
+    }
+  }
   if (cfg_.timestep == TimestepMode::Rkl2) {
     // Lie splitting: (1) hydrodynamics over dt, kick-drift-kick neutrals, the ions carried by
     // the neutral velocity at the ions (eq. 26 first term, AB2; v_prev holds its last value);
@@ -466,6 +612,7 @@ double SphSolver::step(double dt_max) {
     // gives the accelerations of the next step.
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
+    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
     if (cfg_.integrator == Integrator::Kdk) drift_ab2(i_.z, i_.v_neutral, i_.v_prev, dt, dt_prev_);
     else drift(i_.z, i_.v_neutral, dt);
     i_.v_prev = i_.v_neutral;
@@ -484,6 +631,7 @@ double SphSolver::step(double dt_max) {
     // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
+    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
     drift_ab2(i_.z, i_.v, i_.v_prev, dt, dt_prev_);
     i_.v_prev = i_.v;
     // predicted full-step velocity for the velocity-dependent terms (viscosity, eq. 26)
@@ -493,9 +641,22 @@ double SphSolver::step(double dt_max) {
   } else {
     kick(n_.v, n_.acc, dt);
     drift(n_.z, n_.v, dt);
+    if (cfg_.energy) advance_internal_energy(dt);
     i_.v_prev = i_.v;
     drift(i_.z, i_.v, dt);
     compute_state();
+  }
+  if (cfg_.energy) {
+    // kinetic work of the boundary's assigned accelerations: m vbar dt (d_n + d_n+1)/2
+    // (kick-drift-kick) or m vbar dt d_n (simple), vbar = (v_n + v_n+1)/2
+    const bool kdk = cfg_.timestep == TimestepMode::Rkl2 || cfg_.integrator == Integrator::Kdk;
+    for (size_t k = 0; k < n_.size(); ++k) {
+      if (is_cloud(n_.flag[k])) continue;
+      const size_t id = size_t(n_.id[k]);
+      const double d_end = n_.acc[k] - n_.acc_gravity[k] - acc_free_[k];
+      const double vbar = 0.5 * (bw_v_[id] + n_.v[k]);
+      boundary_work_ += n_.mass[k] * vbar * dt * (kdk ? 0.5 * (bw_d_[id] + d_end) : bw_d_[id]);
+    }
   }
   t_ += dt;
   dt_prev_ = dt;
@@ -616,6 +777,19 @@ Profile SphSolver::profile() const {
     }
     p.sigma.push_back(s / cfg_.sigma_inf);
   }
+  if (cfg_.energy) {
+    // the thermal fields at the profile's ions: T from the neutrals' u (Neville, as B to the
+    // neutrals), the rates at the ion's neutral density, rho_i and drift
+    std::vector<double> zi, rn, ri, vdi, Tn(n_.size()), Ti;
+    for (size_t k = 0; k < i_.size(); ++k) {
+      if (i_.flag[k] == std::uint8_t(Flag::Boundary) || i_.z[k] < 0.0) continue;
+      zi.push_back(i_.z[k]), rn.push_back(i_.rho_n[k]), ri.push_back(i_.rho_i[k]);
+      vdi.push_back(cfg_.drift && is_cloud(i_.flag[k]) ? i_.vd[k] : 0.0);
+    }
+    for (size_t k = 0; k < n_.size(); ++k) Tn[k] = temperature_of(n_.u[k]);
+    interpolate_from_nearest(zi, n_.z, Tn, cfg_.neville_points, Ti);
+    thermal_fields(rn, Ti, ri, vdi, p.extra);
+  }
   return p;
 }
 
@@ -649,6 +823,43 @@ Diagnostics SphSolver::diagnostics() const {
       {"dt_diffusion", cfg_.courant * terms_.diffusion * to_tilde_time_},
       {"rkl2_stages", double(rkl2_stages_)},  // rkl2 mode: drift stages over all steps
   };
+  if (cfg_.energy) {
+    // energies per area in units of sigma_inf a^2 (code), all neutrals and non-boundary ions;
+    // energy_balance = E_total + radiated - boundary_work is constant for an exact scheme
+    const double e_unit = 1.0 / (cfg_.sigma_inf * cfg_.sound_speed * cfg_.sound_speed);
+    const LayerEnergy e = layer_energy(false);
+    std::vector<double> zero{0.0}, hx, Tc, Tn(n_.size());
+    for (size_t k = 0; k < n_.size(); ++k) Tn[k] = temperature_of(n_.u[k]);
+    interpolate_from_nearest(zero, n_.z, Tn, cfg_.neville_points, Tc);
+    double T_min = 0, T_max = 0;
+    bool first = true;
+    for (size_t k = 0; k < n_.size(); ++k) {
+      if (!is_cloud(n_.flag[k])) continue;
+      T_min = first ? Tn[k] : std::min(T_min, Tn[k]);
+      T_max = first ? Tn[k] : std::max(T_max, Tn[k]);
+      first = false;
+    }
+    std::vector<std::pair<std::string, std::vector<double>>> f;
+    std::vector<double> vd(n_.size());
+    for (size_t k = 0; k < n_.size(); ++k) vd[k] = n_.vd[k];
+    thermal_fields(n_.rho, Tn, n_.rho_i, vd, f);
+    double unstable = 0;
+    for (size_t k = 0; k < n_.size(); ++k)
+      if (is_cloud(n_.flag[k]) && f[6].second[k] > 0.5) ++unstable;
+    d.values.insert(d.values.end(),
+                    {{"T_c", Tc[0]},
+                     {"T_min", T_min},
+                     {"T_max", T_max},
+                     {"unstable_neutrals_in_cloud", unstable},
+                     {"E_kinetic", e.kinetic * e_unit},
+                     {"E_thermal", e.thermal * e_unit},
+                     {"E_grav", e.gravitational * e_unit},
+                     {"E_magnetic", e.magnetic * e_unit},
+                     {"E_total", e.total() * e_unit},
+                     {"radiated", radiated_ * e_unit},
+                     {"boundary_work", boundary_work_ * e_unit},
+                     {"energy_balance", (e.total() + radiated_ - boundary_work_) * e_unit}});
+  }
   return d;
 }
 
@@ -679,6 +890,15 @@ ParticleTable SphSolver::neutral_table() const {
     t.rho_i[k] = n_.rho_i[k] * c.density;
     t.flag[k] = int(n_.flag[k]);
     t.id[k] = n_.id[k];
+  }
+  if (cfg_.energy) {
+    std::vector<double> T(n_.size()), u(n_.size());
+    for (size_t k = 0; k < n_.size(); ++k)
+      T[k] = temperature_of(n_.u[k]), u[k] = n_.u[k] * c.velocity * c.velocity;
+    std::vector<double> vd(n_.size());
+    for (size_t k = 0; k < n_.size(); ++k) vd[k] = n_.vd[k];
+    thermal_fields(n_.rho, T, n_.rho_i, vd, t.extra);
+    t.extra.insert(t.extra.begin() + 1, {"u_J_kg", u});
   }
   return t;
 }
@@ -744,6 +964,12 @@ SolverState SphSolver::snapshot() const {
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
+  if (cfg_.energy) {  // energy equation: u, its rate and the boundary's force accelerations
+    st.arrays.emplace_back("n_u", n_.u);
+    st.arrays.emplace_back("n_dudt", n_.dudt);
+    st.arrays.emplace_back("energy_acc_free", acc_free_);
+    st.arrays.emplace_back("energy_scalars", std::vector<double>{radiated_, boundary_work_});
+  }
   st.scalars = {{"t_code", t_},
                 {"dt_prev", dt_prev_},
                 {"steps", double(steps_)},
@@ -787,6 +1013,15 @@ void SphSolver::restore(const SolverState& st) {
   });
   if (!sizes_ok)
     throw std::runtime_error("sph snapshot arrays have inconsistent sizes or non-finite values (corrupt file?)");
+  if (cfg_.energy) {
+    n_.u = st.array("n_u");  // throws, naming it, for an isothermal snapshot
+    n_.dudt = st.array("n_dudt");
+    acc_free_ = st.array("energy_acc_free");
+    const auto& es = st.array("energy_scalars");
+    if (n_.u.size() != nn || n_.dudt.size() != nn || acc_free_.size() != nn || es.size() != 2)
+      throw std::runtime_error("sph snapshot energy arrays have inconsistent sizes");
+    radiated_ = es[0], boundary_work_ = es[1];
+  }
   const auto& bared = st.array("bared_events");
   bared_.clear();
   for (size_t k = 0; k + 4 <= bared.size(); k += 4)
@@ -814,6 +1049,7 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
                                                       const std::vector<std::string>& changed) {
   const SphConfig fresh = SphConfig::from(p);
   std::vector<std::string> not_applied;
+  const double gamma_now = cfg_.thermal.gamma;  // gamma_adiabatic acts on restart only
   for (const auto& name : changed) {
     if (name == "gamma_ad") cfg_.gamma_ad = fresh.gamma_ad;
     else if (name == "ion_c") cfg_.ion_c = fresh.ion_c;
@@ -825,6 +1061,9 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
     else if (name == "sph_av_alpha" || name == "sph_av_beta") cfg_.viscosity = fresh.viscosity;
     else if (name == "sph_ion_av_alpha" || name == "sph_ion_av_beta") cfg_.ion_viscosity = fresh.ion_viscosity;
     else if (name == "sph_max_steps") cfg_.max_steps = fresh.max_steps;
+    else if (name != "energy_equation" && name != "gamma_adiabatic" && find_param(name) &&
+             find_param(name)->group == "thermal" && cfg_.energy)
+      cfg_.thermal = fresh.thermal, cfg_.thermal.gamma = gamma_now;  // cooling terms at once
     else not_applied.push_back(name);
   }
   // The t~ clock keeps the units of the run's start (to_tilde_time_ is not changed), so a

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/params.hpp"
+#include "solver/physics/thermal.hpp"
 #include "solver/physics/rkl2.hpp"
 #include "solver/solver.hpp"
 #include "solver/sph/integrator.hpp"
@@ -48,6 +49,11 @@ struct SphConfig {
   BoundaryField boundary_field = BoundaryField::Envelope;  // field of the boundary ions
   bool edge_ions_escape = true;          // ions beyond the neutral edge leave (else freeze)
   bool boundary_linear = false;          // boundary-neutral accelerations: linear (paper) or constant
+  // Energy equation (eq. 28; parameter energy_equation): u per neutral, p = (gamma-1) rho u,
+  // the net cooling of thermal.hpp implicit per particle. Off: isothermal, p = a^2 rho.
+  bool energy = false;
+  thermal::ThermalConfig thermal{};  // gamma_adiabatic, the switched terms, coefficients
+  double initial_u_factor = 1.0;     // u x this after the relaxation (1: equilibrium; tests)
   CodeUnits code{};
   TildeUnits tilde{};
   static SphConfig from(const Params& p);
@@ -59,6 +65,18 @@ struct ParticleTable {
   std::vector<double> rho_i;                      // ion density, kg/m^3
   std::vector<int> flag;                          // 0 cloud, 1 boundary, 2 bared
   std::vector<long> id;
+  // energy equation on: per-particle thermal fields (T_K, u, rates by term in W/m^3, Field's
+  // criterion), as the profile's extra columns
+  std::vector<std::pair<std::string, std::vector<double>>> extra;
+};
+
+// Energies of the layer per unit area (code units, [m][l]^-2 [v]^2): the budget of the energy
+// equation. kinetic and thermal over the neutrals selected, gravitational
+// pi G sum_a sum_b m_a m_b |z_a - z_b| over all neutrals, magnetic sum over the non-boundary
+// ions of B^2/(2 mu0) m/rho_i.
+struct LayerEnergy {
+  double kinetic = 0, thermal = 0, gravitational = 0, magnetic = 0;
+  double total() const { return kinetic + thermal + gravitational + magnetic; }
 };
 
 struct BaredEvent {
@@ -109,6 +127,14 @@ class SphSolver final : public Solver {
   double centre_of_mass() const;  // neutrals
   double central_density() const;  // neutral, at z = 0
   double central_field() const;    // ion B at z = 0
+  // Energy equation: energies (all neutrals, or the cloud neutrals only for kinetic and
+  // thermal), the time integral of sum_cloud m Omega (net cooling radiated, code units), and
+  // the work the boundary neutrals' extrapolated accelerations and u do on the layer
+  // (sum over boundary neutrals of m (v a_assigned - v a_forces) dt + m (du - du_forces)).
+  LayerEnergy layer_energy(bool cloud_only = false) const;
+  double radiated() const { return radiated_; }
+  double boundary_work() const { return boundary_work_; }
+  double temperature_of(double u) const;  // K
 
  private:
   void set_up();
@@ -122,6 +148,13 @@ class SphSolver final : public Solver {
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
   void check_finite() const;
+  // energy equation: u over dt (adiabatic rate of the step's start, cooling implicit), boundary u
+  void advance_internal_energy(double dt);
+  void set_boundary_energy();
+  // per-particle thermal fields at density rho (code), u (code), rho_i (code), v_d (code)
+  void thermal_fields(const std::vector<double>& rho, const std::vector<double>& T,
+                      const std::vector<double>& rho_i, const std::vector<double>& vd,
+                      std::vector<std::pair<std::string, std::vector<double>>>& out) const;
   // the step the criteria allow (rkl2 mode: hydrodynamic terms only) and its limiter
   double allowed_step(std::string* name) const;
   // rkl2 mode: the ion drift dz/dt = v_d(z) over dt by RKL2 with the neutrals held
@@ -142,6 +175,10 @@ class SphSolver final : public Solver {
   long entered_envelope_ = 0;
   double escaped_flux_ = 0.0;
   double rho_floor_ = 0.0;
+  double radiated_ = 0.0, boundary_work_ = 0.0;
+  std::vector<double> p_, c_, c_ions_, acc_free_;  // energy equation work space
+  std::vector<double> bw_v_, bw_d_;                 // boundary work, by neutral id
+  std::vector<double> ad_w_m3_;                     // AD heating per neutral, W/m^3
   // work space, allocated once
   std::vector<size_t> perm_;
   std::vector<char> keep_;
