@@ -47,9 +47,11 @@ void write_particles_csv(const std::string& path, const sph::ParticleTable& t, d
   f.precision(10);
   f << "# t_tilde=" << t_tilde << " t_yr=" << t_yr << " step=" << step << "\n";
   for (const Column& c : kColumns) f << c.name << ",";
+  for (const auto& [name, values] : t.extra) f << name << ",";  // energy equation: T_K, rates
   f << "flag,id\n";
   for (size_t k = 0; k < t.z.size(); ++k) {
     for (const Column& c : kColumns) f << (t.*(c.member))[k] << ",";
+    for (const auto& [name, values] : t.extra) f << values[k] << ",";
     f << t.flag[k] << "," << t.id[k] << "\n";
   }
   if (!f) throw std::runtime_error("error while writing '" + path + "'");
@@ -58,6 +60,9 @@ void write_particles_csv(const std::string& path, const sph::ParticleTable& t, d
 void write_particles_h5(io::H5Writer& h5, const std::string& group, const sph::ParticleTable& t) {
   h5.group(group);
   for (const Column& c : kColumns) h5.dataset(group + "/" + c.name, t.*(c.member), c.unit, c.description);
+  for (const auto& [name, values] : t.extra)  // the unit is the name's suffix (T_K: kelvin)
+    h5.dataset(group + "/" + name, values, name.substr(name.rfind('_') + 1),
+               "energy equation: " + name);
   h5.dataset_int(group + "/flag", t.flag, "0 cloud, 1 boundary, 2 bared, 3 envelope");
   std::vector<int> id(t.id.begin(), t.id.end());
   h5.dataset_int(group + "/id", id, "particle identity");
