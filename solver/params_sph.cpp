@@ -72,6 +72,9 @@ std::vector<ParamSpec> sph_param_specs() {
        "outermost cloud neutral (the boundary region moves with the edge); linear = the paper's "
        "linear extrapolation from the two outermost cloud neutrals (fragile where they differ "
        "much: the boundary region can fold at N <= 500)", "sph", {"constant", "linear"}},
+      {"sph_threads", "1", K::Integer, 1, 1, 64,
+       "OpenMP threads on the per-particle loops (results bit-identical for any count; 1 when "
+       "built without OpenMP)", "sph"},
       {"sph_min_dt_ratio", "1", K::Real, 1e-2, 0.0, 1.0,
        "stop with a message when the time step falls below this fraction of the first step "
        "(a collapsing layer); 0 never stops", "sph"},

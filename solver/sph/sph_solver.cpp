@@ -15,6 +15,7 @@
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
 #include "solver/sph/stability.hpp"
+#include "solver/sph/threads.hpp"
 
 namespace adl::sph {
 namespace {
@@ -74,6 +75,7 @@ SphConfig SphConfig::from(const Params& p) {
   c.gradient_correction = p.boolean("sph_gradient_correction");
   c.sqrt_density_placement = p.choice("sph_placement") == "sqrt_density";
   c.min_dt_ratio = p.real("sph_min_dt_ratio");
+  c.threads = int(p.integer("sph_threads"));
   c.energy = p.boolean("energy_equation");
   c.thermal = thermal::ThermalConfig::from(p);
   return c;
@@ -83,6 +85,7 @@ SphSolver::SphSolver(const Params& params) : SphSolver(SphConfig::from(params)) 
 
 SphSolver::SphSolver(const SphConfig& config) : cfg_(config) {
   to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
+  set_particle_threads(cfg_.threads);
   set_up();
   if (cfg_.relax_dynamical_times > 0.0) relax();
   // a perturbation of the relaxed equilibrium (tests: the layer breathes)
@@ -1061,6 +1064,7 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
     else if (name == "sph_av_alpha" || name == "sph_av_beta") cfg_.viscosity = fresh.viscosity;
     else if (name == "sph_ion_av_alpha" || name == "sph_ion_av_beta") cfg_.ion_viscosity = fresh.ion_viscosity;
     else if (name == "sph_max_steps") cfg_.max_steps = fresh.max_steps;
+    else if (name == "sph_threads") set_particle_threads(cfg_.threads = fresh.threads);
     else if (name != "energy_equation" && name != "gamma_adiabatic" && find_param(name) &&
              find_param(name)->group == "thermal" && cfg_.energy)
       cfg_.thermal = fresh.thermal, cfg_.thermal.gamma = gamma_now;  // cooling terms at once

@@ -42,6 +42,7 @@ struct SphConfig {
   double cloud_edge = 4.5, boundary_depth = 4.0;
   long max_steps = 20000000;
   double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first
+  int threads = 1;                      // OpenMP threads on the particle loops (threads.hpp)
   double relax_dynamical_times = 2.0;   // damped relaxation before t = 0
   bool sqrt_density_placement = true;    // particle spacing ~ rho^{-1/2} (else equal mass)
   bool gradient_correction = true;       // normalised field gradient in the drift

@@ -307,7 +307,7 @@ TEST(SphLayer, ResultIndependentOfTheThreadCount) {
   Params p = layer_params(400);
   std::vector<Profile> out;
   for (int threads : {1, 2}) {
-    sph::set_particle_threads(threads);
+    p.set("sph_threads", double(threads));
     sph::SphSolver s(p);
     s.advance_to(0.03);
     out.push_back(s.profile());
