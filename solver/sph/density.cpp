@@ -60,6 +60,12 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
       max_change = std::max(max_change, change);
       if (change < tolerance) {
         done[a] = 1;  // h_a kept: rho[a] is the density at this h (rho h = eta m to tolerance)
+      } else if (df > 0.0 && change * change < tolerance) {
+        // Newton from within 1e-3: the new h is exact to O(change^2) < tolerance, and so is
+        // rho linearised to it; no further pass over the neighbours is needed
+        h[a] = h_new;
+        rho[a] = sum + dsum * (h_new - ha);
+        done[a] = 1;
       } else {
         h[a] = h_new;
         all = false;
