@@ -84,9 +84,10 @@ TEST(Density, SmoothingLengthIterationConvergesOnAnUnevenLine) {
   ASSERT_TRUE(it.converged) << "max relative change " << it.max_rel_change;
   EXPECT_LT(it.iterations, 40);
   for (int k = 0; k < n; ++k) {
-    double sum = 0.0;  // the fixed point: rho(h) = sum m W(h) and h = eta m / rho
+    double sum = 0.0;  // the fixed point: rho(h) = sum m W(h) and h = eta m / rho, both to
+    // the iteration's tolerance 1e-10 (a last Newton step from within 1e-3 linearises rho)
     for (int b = 0; b < n; ++b) sum += mass[b] * kernel(z[k] - z[b], h[k]);
-    EXPECT_NEAR(sum / rho[k], 1.0, 1e-12);
+    EXPECT_NEAR(sum / rho[k], 1.0, 1e-10);
     EXPECT_NEAR(h[k] * rho[k] / (1.2 * mass[k]), 1.0, 1e-8);
   }
   // interior density follows sech^2 (the layer of eq. 20) to the smoothing error
