@@ -597,6 +597,10 @@ double SphSolver::step(double dt_max) {
   if (dt_max < dt) dt = dt_max, limiter_ = name + " (shortened to the output time)";
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
+  // the explicit drift's step against its limit h^2/2D, at the state it starts from (rkl2
+  // sub-steps the drift, so its ratio does not count)
+  if (cfg_.drift && cfg_.timestep != TimestepMode::Rkl2 && std::isfinite(terms_.diffusion))
+    max_diffusion_ratio_ = std::max(max_diffusion_ratio_, dt / terms_.diffusion);
   if (cfg_.energy) {  // boundary work: the start velocity and assigned-minus-force acceleration
     long max_id = 0;
     for (long id : n_.id) max_id = std::max(max_id, id);
@@ -697,9 +701,9 @@ void SphSolver::advance_to(double t_tilde) {
           std::to_string(steps_) + "): the field of ion " + std::to_string(oscillation_.ion()) +
           " has overshot back and forth " + std::to_string(oscillation_.steps()) +
           " steps in a row, growing x" + fmt(oscillation_.growth()) + " (last change " +
-          fmt(oscillation_.relative_change()) + " of B); the step " +
-          fmt(dt_prev_ * to_tilde_time_) + " t~ is " + fmt(dt_prev_ / terms_.diffusion) +
-          " x the explicit diffusion limit h^2/2D: use sph_timestep=diffusion or rkl2");
+          fmt(oscillation_.relative_change()) + " of B); the drift was stepped at up to " +
+          fmt(max_diffusion_ratio_) +
+          " x its explicit limit h^2/2D: use sph_timestep=diffusion or rkl2");
     // a collapsing step is a failing run: stop with the cause instead of grinding on
     std::string name;
     const double dt_now = allowed_step(&name);
@@ -711,7 +715,11 @@ void SphSolver::advance_to(double t_tilde) {
           fmt(cfg_.min_dt_ratio) + "), limited by " + name + ", at t~ = " + fmt(time()) +
           " after " + std::to_string(steps_) + " steps; central density " + fmt(rho_c_first_) +
           " -> " + fmt(central_density() * cfg_.code.density / cfg_.tilde.density) +
-          " (tilde): the layer is collapsing from its edge (see docs/sph.md)");
+          (max_diffusion_ratio_ > 1.0
+               ? " (tilde); the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
+                     " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
+                     "sph_timestep=diffusion or rkl2"
+               : " (tilde): the layer is collapsing (see docs/sph.md)"));
   }
 }
 

@@ -192,6 +192,7 @@ class SphSolver final : public Solver {
   std::vector<long> rkl2_slot_;     // ion id -> index into rkl2_z_ (-1: not drifting)
   long rkl2_stages_ = 0;
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
+  double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
 };
 
 }  // namespace adl::sph

@@ -290,7 +290,7 @@ TEST(SphLayer, HardCaseWithoutTheDiffusionLimitIsDetectedAsUnstable) {
     const std::string msg = e.what();
     std::printf("courant mode, N = 1000: %s\n", msg.c_str());
     EXPECT_NE(msg.find("unstable ambipolar drift"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("explicit diffusion limit"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("explicit limit h^2/2D"), std::string::npos) << msg;
     EXPECT_LT(s.steps(), 100);
   }
   // the same case with the limit (sph_timestep=diffusion) runs on, no alarm
