@@ -28,7 +28,10 @@ std::vector<ParamSpec> sph_param_specs() {
        "Meyer, Balsara & Aslam 2014); courant = eq. (27) without the ion Alfven term and "
        "without the diffusion limit (unstable: detected and stopped, a hard case)", "sph",
        {"paper", "diffusion", "rkl2", "courant"}},
-      {"sph_courant", "1", K::Real, 0.8, 1e-3, 2.0, "Courant number C_cour of eq. (27)", "sph"},
+      {"sph_courant", "1", K::Real, 0.6, 1e-3, 2.0,
+       "Courant number C_cour of eq. (27) (the paper: 0.8 with h ~ 1.2 spacings; at the default "
+       "h = 2 spacings 0.8 is beyond the neutrals' leapfrog limit in weakly magnetised layers, "
+       "alpha0 = 0.1: unstable, detected)", "sph"},
       {"sph_integrator", "1", K::Choice, 0, 0, 1,
        "kdk: second order (leapfrog neutrals, Adams-Bashforth 2 ions); simple: the paper's "
        "first-order scheme", "sph", {"kdk", "simple"}},

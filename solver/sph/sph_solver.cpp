@@ -22,6 +22,10 @@ namespace {
 
 constexpr double kG = 1.0;    // code units
 constexpr double kMu0 = 1.0;  // code units
+// The forward-Euler limit of the SPH drift operator that RKL2 builds its stages on, in units
+// of h^2/(2D). Measured at eta = 2 (explicit drift, paper case, N = 250-4000): stable at 1.6
+// and 2.0, unstable (detected) at 2.4; 1.2 keeps 40 % margin (docs/sph.md).
+constexpr double kRkl2ExplicitLimit = 1.2;
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -441,7 +445,7 @@ double SphSolver::allowed_step(std::string* name) const {
 // non-boundary ions by id (a stage may re-sort them, and a bared ion leaves the set: its rate
 // is zero from then on and it is not put back).
 void SphSolver::drift_ions_rkl2(double dt) {
-  const int s = rkl2::stages_for(dt, cfg_.courant * terms_.diffusion);
+  const int s = rkl2::stages_for(dt, kRkl2ExplicitLimit * terms_.diffusion);
   long max_id = 0;
   for (long id : i_.id) max_id = std::max(max_id, id);
   if (rkl2_slot_.size() < size_t(max_id + 1)) rkl2_slot_.resize(size_t(max_id + 1));
@@ -697,13 +701,17 @@ void SphSolver::advance_to(double t_tilde) {
     oscillation_.observe(i_.id, i_.B, i_.flag);
     if (oscillation_.unstable())
       throw std::runtime_error(
-          "sph: unstable ambipolar drift at t~ = " + fmt(time()) + " (step " +
+          "sph: unstable step at t~ = " + fmt(time()) + " (step " +
           std::to_string(steps_) + "): the field of ion " + std::to_string(oscillation_.ion()) +
           " has overshot back and forth " + std::to_string(oscillation_.steps()) +
           " steps in a row, growing x" + fmt(oscillation_.growth()) + " (last change " +
-          fmt(oscillation_.relative_change()) + " of B); the drift was stepped at up to " +
-          fmt(max_diffusion_ratio_) +
-          " x its explicit limit h^2/2D: use sph_timestep=diffusion or rkl2");
+          fmt(oscillation_.relative_change()) + " of B); " +
+          (max_diffusion_ratio_ > 1.0
+               ? "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
+                     " x its explicit limit h^2/2D: use sph_timestep=diffusion or rkl2"
+               : "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
+                     fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower "
+                     "sph_courant"));
     // a collapsing step is a failing run: stop with the cause instead of grinding on
     std::string name;
     const double dt_now = allowed_step(&name);

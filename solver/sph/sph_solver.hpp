@@ -36,7 +36,7 @@ struct SphConfig {
   DriftFormula drift_formula = DriftFormula::Eq24;
   TimestepMode timestep = TimestepMode::Rkl2;
   Integrator integrator = Integrator::Kdk;
-  double courant = 0.8, eta = 2.0, h_tolerance = 1e-6;
+  double courant = 0.6, eta = 2.0, h_tolerance = 1e-6;
   Viscosity viscosity, ion_viscosity;
   int neville_points = 4;
   double cloud_edge = 4.5, boundary_depth = 4.0;

@@ -289,7 +289,7 @@ TEST(SphLayer, HardCaseWithoutTheDiffusionLimitIsDetectedAsUnstable) {
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
     std::printf("courant mode, N = 1000: %s\n", msg.c_str());
-    EXPECT_NE(msg.find("unstable ambipolar drift"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("unstable step"), std::string::npos) << msg;
     EXPECT_NE(msg.find("explicit limit h^2/2D"), std::string::npos) << msg;
     EXPECT_LT(s.steps(), 100);
   }
