@@ -267,6 +267,28 @@ TEST(SphLayer, HardCaseNoEpsPrime) {
   run_hard_case(p, 5.65e4 * si::yr / p.tilde_units().time, "eps' = 0");
 }
 
+TEST(SphLayer, HardCaseWeakFieldRunsStably) {
+  // alpha0 = 0.1 (weak field, little drag to damp the neutrals): with the paper's C = 0.8 at
+  // h = 2 spacings the neutrals' leapfrog rings and the run is stopped at t~ = 0.034 (found by
+  // the stability matrix); the default C = 0.6 must run it (measured: to t~ = 1, 832 steps).
+  Params p = layer_params(1000);
+  p.set("alpha0", 0.1);
+  sph::SphSolver s(p);
+  s.advance_to(0.3);
+  const Diagnostics d = s.diagnostics();
+  std::printf("alpha0 = 0.1, N = 1000: t~ = 0.3 in %ld steps, rho_c~ = %.4f\n", d.steps,
+              d.get("rho_c"));
+  EXPECT_TRUE(std::isfinite(d.get("rho_c")));
+  p.set("sph_courant", 0.8);
+  sph::SphSolver ringing(p);
+  try {
+    ringing.advance_to(0.3);
+    FAIL() << "expected the leapfrog instability at C = 0.8 to be detected";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("lower sph_courant"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SphLayer, HardCaseAlpha4) {
   // to 5.65e4 yr (t~ = 1.66 for alpha0 = 4): measured, the layer collapses from its edge and
   // the run stops with the time-step guard naming the cause (docs/sph.md)
