@@ -1,5 +1,7 @@
 #include "app/frames.hpp"
 
+#include <optional>
+
 #ifdef ADL_HAVE_RENDER
 #include <algorithm>
 #include <cmath>
@@ -141,6 +143,35 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   return lines;
 }
 
+// With the energy equation: the temperature, the isobarically unstable stretches shaded
+// (Field 1965 criterion evaluated at every point); none without a T_K field.
+std::optional<Panel> temperature_panel(const Profile& now, const std::string& label,
+                                       const PlotUnits& units, const std::vector<Panel>& panels) {
+  const auto* T = now.field("T_K");
+  if (!T || now.size() == 0) return std::nullopt;
+  const auto* unstable = now.field("unstable");
+  Panel p;
+  p.title = "temperature";
+  p.x.title = units.z_title();
+  p.y.title = "T (K)";
+  p.x.min = 0;
+  p.x.max = panels.empty() ? units.z(now.z.back()) : panels.front().x.max;
+  Series line{label + "  t̃ = " + short_number(now.t_tilde), SeriesStyle::Line,
+              render::palette::vermillion, 2.0f, {}, {}, {}};
+  for (size_t i = 0; i < now.size(); ++i) line.x.push_back(units.z(now.z[i])), line.y.push_back((*T)[i]);
+  p.series = {line};
+  if (unstable) {
+    for (size_t i = 0; i < now.size(); ++i) {
+      if ((*unstable)[i] < 0.5) continue;
+      const size_t start = i;
+      while (i + 1 < now.size() && (*unstable)[i + 1] > 0.5) ++i;
+      p.shaded.push_back({units.z(now.z[start]), units.z(now.z[i])});
+    }
+    p.shaded_label = "isobarically unstable";
+  }
+  return p;
+}
+
 render::FrameData solver_frame(const std::string& solver, const Params& params,
                                const TildeUnits& u, bool physical,
                                const Profile& initial, const Profile& now, const Diagnostics& d,
@@ -159,31 +190,7 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
   f.hud_title = solver + " state";
   f.hud = hud_lines(now.t_tilde, d, first, params);
   f.log = log;
-  // With the energy equation: the temperature, the isobarically unstable stretches shaded
-  // (Field 1965 criterion evaluated at every point).
-  if (const auto* T = now.field("T_K")) {
-    const auto* unstable = now.field("unstable");
-    Panel p;
-    p.title = "temperature";
-    p.x.title = units.z_title();
-    p.y.title = "T (K)";
-    p.x.min = 0;
-    p.x.max = f.panels.empty() ? units.z(now.z.back()) : f.panels.front().x.max;
-    Series line{solver + "  t̃ = " + short_number(now.t_tilde), SeriesStyle::Line,
-                render::palette::vermillion, 2.0f, {}, {}, {}};
-    for (size_t i = 0; i < now.size(); ++i) line.x.push_back(units.z(now.z[i])), line.y.push_back((*T)[i]);
-    p.series = {line};
-    if (unstable) {
-      for (size_t i = 0; i < now.size(); ++i) {
-        if ((*unstable)[i] < 0.5) continue;
-        const size_t start = i;
-        while (i + 1 < now.size() && (*unstable)[i + 1] > 0.5) ++i;
-        p.shaded.push_back({units.z(now.z[start]), units.z(now.z[i])});
-      }
-      p.shaded_label = "isobarically unstable";
-    }
-    f.panels.push_back(p);
-  }
+  if (auto p = temperature_panel(now, solver, units, f.panels)) f.panels.push_back(*p);
   return f;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // Solver output -> render::FrameData: the only place that knows both the physics
 // (profiles in tilde units, unit conversions, the layer's initial state) and the
 // renderer's plain arrays and labels.
@@ -47,6 +48,11 @@ struct ProfilePanels {
 };
 
 // Panels B, rho (log by default) and v_d of the curves, against z >= 0.
+// The temperature panel of a profile with the energy equation's T_K (unstable stretches
+// shaded), or none; its z range follows the first of panels.
+std::optional<render::Panel> temperature_panel(const Profile& now, const std::string& label,
+                                               const PlotUnits& units,
+                                               const std::vector<render::Panel>& panels);
 std::vector<render::Panel> profile_panels(const std::vector<ProfileCurve>& curves,
                                           const PlotUnits& units, double alpha0,
                                           const ProfilePanels& options = {});

@@ -61,6 +61,7 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
             short_number(now.t_tilde * u.time / si::yr) + " yr)   N = " +
             std::to_string(params.integer("sph_particles"));
   f.panels = profile_panels(curves, units, params.real("alpha0"));
+  if (auto p = temperature_panel(now, "sph ions", units, f.panels)) f.panels.push_back(*p);
   const double z_scale = units.z(1.0);
   const double z_inf = 1.0 + params.real("alpha0");
   f.particles.title = "particles";
