@@ -26,6 +26,7 @@ constexpr double kMu0 = 1.0;  // code units
 // of h^2/(2D). Measured at eta = 2 (explicit drift, paper case, N = 250-4000): stable at 1.6
 // and 2.0, unstable (detected) at 2.4; 1.2 keeps 40 % margin (docs/sph.md).
 constexpr double kRkl2ExplicitLimit = 1.2;
+constexpr int kRkl2MaxStages = 32;  // per RKL2 step (drift_ions_rkl2)
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -315,6 +316,15 @@ void SphSolver::compute_ion_state() {
     ++escaped_;
   }
   entered_envelope_ += ev.envelope;
+  // a quarter of the ions gone within one step is not diffusion but a step too long for the
+  // drift (super-time-stepping stages far from the solution): stop and say so
+  if (step_ions_ > 0 && double(escaped_ - step_escaped_) > 0.25 * double(step_ions_))
+    throw std::runtime_error(
+        "sph: " + std::to_string(escaped_ - step_escaped_) + " of " + std::to_string(step_ions_) +
+        " ions left the layer within one step (t~ = " + fmt(time()) + ", dt~ = " +
+        fmt(step_dt_ * to_tilde_time_) + ", " + fmt(step_dt_ / terms_.diffusion) +
+        " x the drift's explicit limit h^2/2D): the step is too long for the drift; lower "
+        "sph_courant or use sph_timestep=diffusion");
   rebuild_boundary_ions();
   interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
   // frozen-in field on the ions
@@ -445,7 +455,15 @@ double SphSolver::allowed_step(std::string* name) const {
 // non-boundary ions by id (a stage may re-sort them, and a bared ion leaves the set: its rate
 // is zero from then on and it is not put back).
 void SphSolver::drift_ions_rkl2(double dt) {
-  const int s = rkl2::stages_for(dt, kRkl2ExplicitLimit * terms_.diffusion);
+  // At most kRkl2MaxStages stages per RKL2 step: a longer drift step is split into m equal
+  // RKL2 steps (stages ~ sqrt(dt), so m steps of dt/m cost sqrt(m) times the stages): the
+  // stages of a very long super-step stray far from the solution in this nonlinear particle
+  // problem (ions overshoot past the edge: alpha0 = 10, C x 0.01, N = 16000)
+  const double dt_explicit = kRkl2ExplicitLimit * terms_.diffusion;
+  const int s_full = rkl2::stages_for(dt, dt_explicit);
+  const double ratio = double(s_full) / double(kRkl2MaxStages);
+  const int m = s_full > kRkl2MaxStages ? int(std::ceil(ratio * ratio)) : 1;
+  const int s = rkl2::stages_for(dt / m, dt_explicit);
   long max_id = 0;
   for (long id : i_.id) max_id = std::max(max_id, id);
   if (rkl2_slot_.size() < size_t(max_id + 1)) rkl2_slot_.resize(size_t(max_id + 1));
@@ -478,12 +496,12 @@ void SphSolver::drift_ions_rkl2(double dt) {
     first = false;
     rate_of_state(out);
   };
-  rkl2::step(rkl2_z_, dt, s, L, rkl2_work_);
+  for (int j = 0; j < m; ++j) rkl2::step(rkl2_z_, dt / m, s, L, rkl2_work_);
   for (size_t k = 0; k < i_.size(); ++k) {
     if (i_.flag[k] == std::uint8_t(Flag::Boundary)) continue;
     i_.z[k] = rkl2_z_[size_t(rkl2_slot_[size_t(i_.id[k])])];
   }
-  rkl2_stages_ += s;
+  rkl2_stages_ += long(m) * s;
 }
 
 // ---- energy equation (eq. 28) -----------------------------------------------------------
@@ -598,7 +616,11 @@ double SphSolver::step(double dt_max) {
   std::string name;
   double dt = allowed_step(&name);
   limiter_ = name;
+  step_escaped_ = escaped_;  // for the escape guard in compute_ion_state
+  step_ions_ = 0;
+  for (auto f : i_.flag) step_ions_ += is_cloud(f);
   if (dt_max < dt) dt = dt_max, limiter_ = name + " (shortened to the output time)";
+  step_dt_ = dt;
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
   // the explicit drift's step against its limit h^2/2D, at the state it starts from (rkl2

@@ -193,6 +193,8 @@ class SphSolver final : public Solver {
   long rkl2_stages_ = 0;
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
+  long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start
+  double step_dt_ = 0.0;
 };
 
 }  // namespace adl::sph
