@@ -289,6 +289,27 @@ TEST(SphLayer, HardCaseWeakFieldRunsStably) {
   }
 }
 
+TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
+  // alpha0 = 10 and the ionisation coefficient C x 0.01: the drift is 100x faster against
+  // the dynamics, a hydrodynamic step spans thousands of explicit drift limits, and RKL2 is
+  // split into steps of at most 32 stages (a single super-step of 200+ stages sent a third
+  // of the ions past the edge at N = 16000). The run must finish and keep its books.
+  Params p = layer_params(1000);
+  p.set("alpha0", 10.0);
+  p.set("ion_c", 7.5e-17);
+  sph::SphSolver s(p);
+  const Diagnostics d0 = s.diagnostics();
+  s.advance_to(0.3);
+  const Diagnostics d = s.diagnostics();
+  const double stages_per_step = d.get("rkl2_stages") / double(d.steps);
+  std::printf("alpha0 = 10, C x 0.01, N = 1000: t~ = 0.3 in %ld steps, %.0f RKL2 stages a "
+              "step, %g ions escaped\n", d.steps, stages_per_step, d.get("escaped"));
+  EXPECT_GT(stages_per_step, 32.0);  // the split was needed
+  EXPECT_LT(d.get("escaped"), 0.25 * 500);
+  EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
+              d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
+}
+
 TEST(SphLayer, HardCaseAlpha4) {
   // to 5.65e4 yr (t~ = 1.66 for alpha0 = 4): measured, the layer collapses from its edge and
   // the run stops with the time-step guard naming the cause (docs/sph.md)
