@@ -319,7 +319,7 @@ void SphSolver::compute_ion_state() {
   // a quarter of the ions gone within one step is not diffusion but a step too long for the
   // drift (super-time-stepping stages far from the solution): stop and say so
   if (step_ions_ > 0 && double(escaped_ - step_escaped_) > 0.25 * double(step_ions_))
-    throw std::runtime_error(
+    throw StepTooLong(
         "sph: " + std::to_string(escaped_ - step_escaped_) + " of " + std::to_string(step_ions_) +
         " ions left the layer within one step (t~ = " + fmt(time()) + ", dt~ = " +
         fmt(step_dt_ * to_tilde_time_) + ", " + fmt(step_dt_ / terms_.diffusion) +
@@ -462,7 +462,13 @@ void SphSolver::drift_ions_rkl2(double dt) {
   const double dt_explicit = kRkl2ExplicitLimit * terms_.diffusion;
   const int s_full = rkl2::stages_for(dt, dt_explicit);
   const double ratio = double(s_full) / double(kRkl2MaxStages);
-  const int m = s_full > kRkl2MaxStages ? int(std::ceil(ratio * ratio)) : 1;
+  int m = s_full > kRkl2MaxStages ? int(std::ceil(ratio * ratio)) : 1;
+  // and no cloud ion drifts more than its smoothing length in one RKL2 step (the stages of a
+  // step that moves ions past their neighbours stray: eps' = 0, alpha0 = 10, N = 16000)
+  double reach = 0.0;  // max |v_d| dt / h
+  for (size_t k = 0; k < i_.size(); ++k)
+    if (is_cloud(i_.flag[k])) reach = std::max(reach, std::abs(i_.vd[k]) * dt / i_.h[k]);
+  m = std::max(m, int(std::ceil(reach)));
   const int s = rkl2::stages_for(dt / m, dt_explicit);
   long max_id = 0;
   for (long id : i_.id) max_id = std::max(max_id, id);
@@ -717,7 +723,30 @@ void SphSolver::advance_to(double t_tilde) {
                                  std::to_string(cfg_.max_steps) + "; the step is limited by " +
                                  name + " (dt = " + fmt(dt * to_tilde_time_) + " t~)");
     }
-    step(target - t_);
+    if (cfg_.timestep != TimestepMode::Rkl2) {
+      step(target - t_);
+    } else {  // a step that loses a quarter of the ions is retried with half the step
+      saved_n_ = n_, saved_i_ = i_;
+      const long escaped0 = escaped_, envelope0 = entered_envelope_;
+      const size_t bared0 = bared_.size();
+      const double escaped_flux0 = escaped_flux_, radiated0 = radiated_, work0 = boundary_work_;
+      const TimestepTerms terms0 = terms_;
+      double dt_cap = target - t_;
+      for (int attempt = 0;; ++attempt) {
+        try {
+          step(dt_cap);
+          break;
+        } catch (const StepTooLong&) {
+          if (attempt >= 10) throw;
+          n_ = saved_n_, i_ = saved_i_;
+          escaped_ = escaped0, entered_envelope_ = envelope0, bared_.resize(bared0);
+          escaped_flux_ = escaped_flux0, radiated_ = radiated0, boundary_work_ = work0;
+          terms_ = terms0;
+          dt_cap = 0.5 * step_dt_;
+          ++rejected_steps_;
+        }
+      }
+    }
     report_progress(time());
     // an unstable ambipolar step shows as B overshooting back and forth, more every step
     oscillation_.observe(i_.id, i_.B, i_.flag);
@@ -863,6 +892,7 @@ Diagnostics SphSolver::diagnostics() const {
       {"dt_magnetosonic", cfg_.courant * terms_.magnetosonic * to_tilde_time_},
       {"dt_diffusion", cfg_.courant * terms_.diffusion * to_tilde_time_},
       {"rkl2_stages", double(rkl2_stages_)},  // rkl2 mode: drift stages over all steps
+      {"rejected_steps", double(rejected_steps_)},  // rkl2 steps retried with half the step
   };
   if (cfg_.energy) {
     // energies per area in units of sigma_inf a^2 (code), all neutrals and non-boundary ions;

@@ -10,6 +10,7 @@
 //   -> drift at the neutrals (Neville), drag gamma rho_i v_d, pressure + viscosity,
 //      gravity eq. (25) -> boundary extrapolation -> time-step terms eq. (27).
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,12 @@ struct ParticleTable {
 struct LayerEnergy {
   double kinetic = 0, thermal = 0, gravitational = 0, magnetic = 0;
   double total() const { return kinetic + thermal + gravitational + magnetic; }
+};
+
+// A step that loses a quarter of the ions at once (a drift step too long for its RKL2
+// stages); advance_to retries it with half the step (rkl2 mode).
+struct StepTooLong : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct BaredEvent {
@@ -194,6 +201,9 @@ class SphSolver final : public Solver {
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start
+  long rejected_steps_ = 0;                // rkl2 steps retried with half the step
+  Neutrals saved_n_;                       // the state before an rkl2 step, for a retry
+  Ions saved_i_;
   double step_dt_ = 0.0;
 };
 
