@@ -101,33 +101,35 @@ std::vector<double> RunOptions::times() const {
   return t;
 }
 
+std::string option_value(const std::vector<std::string>& args, size_t& i) {
+  if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+  return args[++i];
+}
+
 RunOptions parse_run_options(const std::vector<std::string>& args,
                              const std::vector<std::string>& own) {
   RunOptions o;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](const std::string& opt) -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(opt + " needs a value");
-      return args[++i];
-    };
+    auto value = [&] { return option_value(args, i); };
     if (a == "--set") {
       try {
-        o.params.assign(value(a));
+        o.params.assign(value());
       } catch (const ParamError& e) {
         throw UsageError(std::string("--set: ") + e.what());
       }
     } else if (a == "--times") {
-      std::stringstream ss(value(a));
+      std::stringstream ss(value());
       std::string item;
       while (std::getline(ss, item, ','))
         if (!item.empty()) o.time_specs.push_back(item);
     } else if (a == "--out") {
-      o.out_dir = value(a);
-    } else if (parse_render_option(a, [&] { return value(a); }, o.render)) {
+      o.out_dir = value();
+    } else if (parse_render_option(a, value, o.render)) {
       // handled
     } else if (std::find(own.begin(), own.end(), a) != own.end()) {
       o.extra.push_back(a);
-      o.extra.push_back(value(a));
+      o.extra.push_back(value());
     } else {
       throw UsageError("unknown option '" + a + "'");
     }

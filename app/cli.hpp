@@ -47,6 +47,9 @@ struct RunOptions {
 RunOptions parse_run_options(const std::vector<std::string>& args,
                              const std::vector<std::string>& own = {});
 double parse_time(const std::string& spec, const TildeUnits& u);
+// The value after the option args[i] (i is advanced to it); throws UsageError "<option> needs
+// a value" at the end of the arguments. Every command's option loop uses it.
+std::string option_value(const std::vector<std::string>& args, size_t& i);
 // "1280x720" -> width, height (16..8192 each); throws UsageError naming --size.
 void parse_size(const std::string& spec, int& width, int& height);
 // Creates DIR (and parents) and checks it is writable.

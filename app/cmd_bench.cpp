@@ -87,10 +87,7 @@ Options parse(const std::vector<std::string>& args) {
   std::string t_spec = "1", n_spec;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw app::UsageError(a + " needs a value");
-      return args[++i];
-    };
+    auto value = [&] { return app::option_value(args, i); };
     if (a == "--solver") {
       const std::string s = value();
       if (s == "all") o.solvers = {"sph", "grid", "fd"};

@@ -36,10 +36,7 @@ int run_compare(const std::vector<std::string>& args, const std::string&) {
   std::string norm = "L1";
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw app::UsageError(a + " needs a value");
-      return args[++i];
-    };
+    auto value = [&] { return app::option_value(args, i); };
     if (a == "--fields") {
       std::stringstream ss(value());
       std::string item;

@@ -34,10 +34,7 @@ int run_stability(const std::vector<std::string>& args, const std::string& comma
   Params base;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw app::UsageError(a + " needs a value");
-      return args[++i];
-    };
+    auto value = [&] { return app::option_value(args, i); };
     if (a == "--quick") quick = true;
     else if (a == "--markdown") markdown = value();
     else if (a == "--N") ns = parse_counts(a, value());

@@ -91,10 +91,7 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
   };
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
+    auto value = [&] { return option_value(args, i); };
     if (a == "--set") o.sets.push_back(value());
     else if (a == "--out") o.out_dir = value();
     else if (a == "--size") parse_size(value(), o.width, o.height);
