@@ -910,13 +910,12 @@ Diagnostics SphSolver::diagnostics() const {
       T_max = first ? Tn[k] : std::max(T_max, Tn[k]);
       first = false;
     }
-    std::vector<std::pair<std::string, std::vector<double>>> f;
-    std::vector<double> vd(n_.size());
-    for (size_t k = 0; k < n_.size(); ++k) vd[k] = n_.vd[k];
-    thermal_fields(n_.rho, Tn, n_.rho_i, vd, f);
+    Profile f;  // only its extra fields
+    thermal_fields(n_.rho, Tn, n_.rho_i, n_.vd, f.extra);
+    const std::vector<double>& flags = *f.field("unstable");
     double unstable = 0;
     for (size_t k = 0; k < n_.size(); ++k)
-      if (is_cloud(n_.flag[k]) && f[6].second[k] > 0.5) ++unstable;
+      if (is_cloud(n_.flag[k]) && flags[k] > 0.5) ++unstable;
     d.values.insert(d.values.end(),
                     {{"T_c", Tc[0]},
                      {"T_min", T_min},
@@ -966,9 +965,7 @@ ParticleTable SphSolver::neutral_table() const {
     std::vector<double> T(n_.size()), u(n_.size());
     for (size_t k = 0; k < n_.size(); ++k)
       T[k] = temperature_of(n_.u[k]), u[k] = n_.u[k] * c.velocity * c.velocity;
-    std::vector<double> vd(n_.size());
-    for (size_t k = 0; k < n_.size(); ++k) vd[k] = n_.vd[k];
-    thermal_fields(n_.rho, T, n_.rho_i, vd, t.extra);
+    thermal_fields(n_.rho, T, n_.rho_i, n_.vd, t.extra);
     t.extra.insert(t.extra.begin() + 1, {"u_J_kg", u});
   }
   return t;
