@@ -36,17 +36,13 @@ void Neutrals::permute(const std::vector<size_t>& perm, std::vector<double>& s) 
 }
 
 void Ions::resize(size_t n) {
-  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
-                  &rho_sum, &v_neutral, &vd})
-    a->assign(n, 0.0);
+  for (auto* a : fields()) a->assign(n, 0.0);
   flag.assign(n, std::uint8_t(Flag::Cloud));
   id.assign(n, 0);
 }
 
 void Ions::permute(const std::vector<size_t>& perm, std::vector<double>& s) {
-  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
-                  &rho_sum, &v_neutral, &vd})
-    apply(*a, perm, s);
+  for (auto* a : fields()) apply(*a, perm, s);
   apply_small(flag, perm);
   apply_small(id, perm);
 }
@@ -56,29 +52,22 @@ void Ions::keep_only(const std::vector<char>& keep) {
   for (size_t r = 0; r < z.size(); ++r) {
     if (!keep[r]) continue;
     if (w != r) {
-      for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
-                      &rho_sum, &v_neutral, &vd})
-        (*a)[w] = (*a)[r];
+      for (auto* a : fields()) (*a)[w] = (*a)[r];
       flag[w] = flag[r];
       id[w] = id[r];
     }
     ++w;
   }
-  for (auto* a : {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross, &rho_n, &rho_i,
-                  &rho_sum, &v_neutral, &vd})
-    a->resize(w);
+  for (auto* a : fields()) a->resize(w);
   flag.resize(w);
   id.resize(w);
 }
 
 void Ions::padded(size_t below, size_t above, Ions& out) const {
   const size_t n = z.size(), total = below + n + above;
-  const std::vector<double>* src[] = {&z, &v, &v_prev, &mass, &h, &number, &flux, &B, &h_cross,
-                                      &rho_n, &rho_i, &rho_sum, &v_neutral, &vd};
-  std::vector<double>* dst[] = {&out.z, &out.v, &out.v_prev, &out.mass, &out.h, &out.number,
-                                &out.flux, &out.B, &out.h_cross, &out.rho_n, &out.rho_i,
-                                &out.rho_sum, &out.v_neutral, &out.vd};
-  for (size_t f = 0; f < 14; ++f) {
+  const auto src = const_cast<Ions&>(*this).fields();  // read only
+  const auto dst = out.fields();
+  for (size_t f = 0; f < src.size(); ++f) {
     dst[f]->assign(total, 0.0);
     std::copy(src[f]->begin(), src[f]->end(), dst[f]->begin() + long(below));
   }

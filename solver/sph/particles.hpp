@@ -3,6 +3,7 @@
 // contiguous std::vector<double>, all of one species' arrays in the same (z-sorted) order.
 // Code units ([l] = 200 AU, [t] = 1e3 yr, G = mu0 = 1) throughout.
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -50,9 +51,15 @@ struct Ions {
   std::vector<double> rho_sum;             // ion density by summation (before eq. 22)
   std::vector<double> v_neutral;           // neutral velocity at the ion, eq. (26) first term
   std::vector<double> vd;                  // drift velocity, eq. (24) or (23)
+  std::vector<double> dz_prev;             // last step's displacement (implicit mode, BDF2)
   std::vector<std::uint8_t> flag;
   std::vector<long> id;
   size_t size() const { return z.size(); }
+  // every per-ion array of doubles (flag and id aside), for the bulk operations below
+  std::array<std::vector<double>*, 15> fields() {
+    return {&z,       &v,     &v_prev, &mass,    &h,         &number, &flux,   &B,
+            &h_cross, &rho_n, &rho_i,  &rho_sum, &v_neutral, &vd,     &dz_prev};
+  }
   void resize(size_t n);
   void permute(const std::vector<size_t>& perm, std::vector<double>& scratch);
   // Keeps the particles with keep[k] != 0, in order (no reallocation).

@@ -58,6 +58,7 @@ SphConfig SphConfig::from(const Params& p) {
   const std::string ts = p.choice("sph_timestep");
   c.timestep = ts == "paper" ? TimestepMode::Paper
                : ts == "rkl2"    ? TimestepMode::Rkl2
+               : ts == "implicit" ? TimestepMode::Implicit
                : ts == "courant" ? TimestepMode::Courant
                                  : TimestepMode::Diffusion;
   c.integrator = p.choice("sph_integrator") == "simple" ? Integrator::Simple : Integrator::Kdk;
@@ -304,7 +305,6 @@ void SphSolver::compute_neutral_density() {
 // the ions, rho_i (eq. 2), masses (eq. 22), neutral velocity at the ions and the drift
 // (eq. 24/23), ion velocity (eq. 26). The RKL2 stages call this alone (neutrals held).
 void SphSolver::compute_ion_state() {
-  const double a = cfg_.sound_speed;
   // ions: smoothing length for the neutral neighbours; bared ions before the sums
   interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
   // bared ions leave the layer (their flux is booked as escaped); envelope ions freeze in
@@ -342,14 +342,7 @@ void SphSolver::compute_ion_state() {
     if (!is_cloud(i_.flag[k])) i_.mass[k] = i_.rho_i[k] / i_.number[k];
   update_ion_masses(i_.z, i_.h, i_.rho_i, i_.mass, i_.rho_sum);
   // eq. (26) first term; drift eq. (24) or (23)
-  DriftInputs din;
-  din.gamma_ad = cfg_.gamma_ad;
-  din.mu0 = kMu0;
-  din.formula = cfg_.drift_formula;
-  din.viscosity = cfg_.ion_viscosity;
-  din.signal_speed = a;
-  din.gradient_correction = cfg_.gradient_correction;
-  drift_velocity(i_.z, i_.h, i_.mass, i_.rho_i, i_.B, i_.v, i_.rho_n, din, i_.vd);
+  drift_velocity(i_.z, i_.h, i_.mass, i_.rho_i, i_.B, i_.v, i_.rho_n, drift_inputs(), i_.vd);
   const bool ok_vd = extrapolate_from_cloud(i_.z, i_.flag, i_.vd);
   const bool ok_vn = extrapolate_from_cloud(i_.z, i_.flag, i_.v_neutral);
   if (!ok_vd || !ok_vn)
@@ -357,6 +350,17 @@ void SphSolver::compute_ion_state() {
                              "the boundary extrapolation has nothing to start from");
   for (size_t k = 0; k < i_.size(); ++k)
     i_.v[k] = i_.v_neutral[k] + (cfg_.drift && is_cloud(i_.flag[k]) ? i_.vd[k] : 0.0);  // (26)
+}
+
+DriftInputs SphSolver::drift_inputs() const {
+  DriftInputs din;
+  din.gamma_ad = cfg_.gamma_ad;
+  din.mu0 = kMu0;
+  din.formula = cfg_.drift_formula;
+  din.viscosity = cfg_.ion_viscosity;
+  din.signal_speed = cfg_.sound_speed;
+  din.gradient_correction = cfg_.gradient_correction;
+  return din;
 }
 
 // Neutral accelerations: drift at the neutrals (Neville), drag, pressure + viscosity, gravity
@@ -440,7 +444,8 @@ void SphSolver::check_finite() const {
 }
 
 double SphSolver::allowed_step(std::string* name) const {
-  if (cfg_.timestep == TimestepMode::Rkl2 || cfg_.timestep == TimestepMode::Courant)
+  if (cfg_.timestep == TimestepMode::Rkl2 || cfg_.timestep == TimestepMode::Courant ||
+      cfg_.timestep == TimestepMode::Implicit)
     return cfg_.courant * terms_.hydrodynamic(name);
   return cfg_.courant * terms_.smallest(name);
 }
@@ -508,6 +513,30 @@ void SphSolver::drift_ions_rkl2(double dt) {
     i_.z[k] = rkl2_z_[size_t(rkl2_slot_[size_t(i_.id[k])])];
   }
   rkl2_stages_ += long(m) * s;
+}
+
+// implicit mode: the ions' displacement over dt, eq. (26) with the drift implicit about the
+// state of the step's start (implicit_drift.hpp): SBDF2 with the last step's rate (v_prev)
+// and displacement (dz_prev); backward Euler on the first step and the first after another
+// mode.
+void SphSolver::drift_ions_implicit(double dt) {
+  const size_t n = i_.size();
+  const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0;
+  implicit_active_.resize(n);
+  for (size_t k = 0; k < n; ++k) implicit_active_[k] = cfg_.drift && is_cloud(i_.flag[k]) ? 1 : 0;
+  const DriftInputs din = drift_inputs();
+  const ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
+                              &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};
+  if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev_ : 0.0, i_.v, i_.v_prev, i_.dz_prev,
+                      implicit_dz_))
+    throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(time()) +
+                      " (dt~ = " + fmt(dt * to_tilde_time_) + "): the step is too long for "
+                      "its linearisation");
+  i_.v_prev = i_.v;
+  for (size_t k = 0; k < n; ++k) {
+    i_.z[k] += implicit_dz_[k];
+    i_.dz_prev[k] = implicit_dz_[k];
+  }
 }
 
 // ---- energy equation (eq. 28) -----------------------------------------------------------
@@ -631,7 +660,8 @@ double SphSolver::step(double dt_max) {
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
   // the explicit drift's step against its limit h^2/2D, at the state it starts from (rkl2
   // sub-steps the drift, so its ratio does not count)
-  if (cfg_.drift && cfg_.timestep != TimestepMode::Rkl2 && std::isfinite(terms_.diffusion))
+  if (cfg_.drift && cfg_.timestep != TimestepMode::Rkl2 &&
+      cfg_.timestep != TimestepMode::Implicit && std::isfinite(terms_.diffusion))
     max_diffusion_ratio_ = std::max(max_diffusion_ratio_, dt / terms_.diffusion);
   if (cfg_.energy) {  // boundary work: the start velocity and assigned-minus-force acceleration
     long max_id = 0;
@@ -666,6 +696,17 @@ double SphSolver::step(double dt_max) {
     }
     compute_state();
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+  } else if (cfg_.timestep == TimestepMode::Implicit) {
+    // kick-drift-kick neutrals; the ions by linearised backward Euler (implicit_drift.hpp):
+    // (I - dt J) dz = carry + dt v_d, the carry by the neutral velocity at the ions (AB2 as
+    // in the rkl2 mode), J the stiff part of dv_d/dz at the step's start
+    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
+    drift(n_.z, n_.v_half, dt);
+    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
+    drift_ions_implicit(dt);
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+    compute_state();
+    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
   } else if (cfg_.integrator == Integrator::Kdk) {
     // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
@@ -697,6 +738,7 @@ double SphSolver::step(double dt_max) {
       boundary_work_ += n_.mass[k] * vbar * dt * (kdk ? 0.5 * (bw_d_[id] + d_end) : bw_d_[id]);
     }
   }
+  implicit_history_ = cfg_.timestep == TimestepMode::Implicit;  // dz_prev, v_prev hold its data
   t_ += dt;
   dt_prev_ = dt;
   ++steps_;
@@ -723,7 +765,7 @@ void SphSolver::advance_to(double t_tilde) {
                                  std::to_string(cfg_.max_steps) + "; the step is limited by " +
                                  name + " (dt = " + fmt(dt * to_tilde_time_) + " t~)");
     }
-    if (cfg_.timestep != TimestepMode::Rkl2) {
+    if (cfg_.timestep != TimestepMode::Rkl2 && cfg_.timestep != TimestepMode::Implicit) {
       step(target - t_);
     } else {  // a step that loses a quarter of the ions is retried with half the step
       saved_n_ = n_, saved_i_ = i_;
@@ -1004,7 +1046,7 @@ void for_each_array(Neutrals& n, Ions& i, F&& f) {
   f("i_z", i.z), f("i_v", i.v), f("i_v_prev", i.v_prev), f("i_mass", i.mass), f("i_h", i.h);
   f("i_number", i.number), f("i_flux", i.flux), f("i_B", i.B), f("i_h_cross", i.h_cross);
   f("i_rho_n", i.rho_n), f("i_rho_i", i.rho_i), f("i_rho_sum", i.rho_sum);
-  f("i_v_neutral", i.v_neutral), f("i_vd", i.vd);
+  f("i_v_neutral", i.v_neutral), f("i_vd", i.vd), f("i_dz_prev", i.dz_prev);
 }
 template <class T>
 std::vector<double> as_doubles(const std::vector<T>& v) {
@@ -1056,7 +1098,8 @@ SolverState SphSolver::snapshot() const {
                 {"term_sound", terms_.sound},
                 {"term_magnetosonic", terms_.magnetosonic},
                 {"term_diffusion", terms_.diffusion},
-                {"term_paper_mode", terms_.paper_mode ? 1.0 : 0.0}};
+                {"term_paper_mode", terms_.paper_mode ? 1.0 : 0.0},
+                {"implicit_history", implicit_history_ ? 1.0 : 0.0}};
   return st;
 }
 
@@ -1111,6 +1154,7 @@ void SphSolver::restore(const SolverState& st) {
   terms_.magnetosonic = st.scalar("term_magnetosonic");
   terms_.diffusion = st.scalar("term_diffusion");
   terms_.paper_mode = st.scalar("term_paper_mode") != 0.0;
+  implicit_history_ = st.scalar("implicit_history") != 0.0;
 }
 
 std::vector<std::string> SphSolver::update_parameters(const Params& p,

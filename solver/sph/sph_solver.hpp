@@ -17,6 +17,7 @@
 #include "solver/params.hpp"
 #include "solver/physics/thermal.hpp"
 #include "solver/physics/rkl2.hpp"
+#include "solver/sph/implicit_drift.hpp"
 #include "solver/solver.hpp"
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
@@ -150,6 +151,7 @@ class SphSolver final : public Solver {
   void compute_state();           // sort, then all of the below
   void compute_neutral_density();
   void compute_ion_state();
+  DriftInputs drift_inputs() const;  // eq. (24)/(23) settings of the drift
   void compute_neutral_forces();
   void compute_timestep_terms();
   void sort_species();
@@ -167,6 +169,8 @@ class SphSolver final : public Solver {
   double allowed_step(std::string* name) const;
   // rkl2 mode: the ion drift dz/dt = v_d(z) over dt by RKL2 with the neutrals held
   void drift_ions_rkl2(double dt);
+  // implicit mode: the ion displacement over dt, the drift linearised backward Euler
+  void drift_ions_implicit(double dt);
 
   SphConfig cfg_;
   Neutrals n_;
@@ -198,6 +202,11 @@ class SphSolver final : public Solver {
   std::vector<double> rkl2_z_;      // drifting-ion (cloud + envelope) positions
   std::vector<long> rkl2_slot_;     // ion id -> index into rkl2_z_ (-1: not drifting)
   long rkl2_stages_ = 0;
+  // implicit mode work space
+  ImplicitDrift implicit_;
+  std::vector<double> implicit_dz_;
+  bool implicit_history_ = false;  // the last step was an implicit one (BDF2 has its data)
+  std::vector<std::uint8_t> implicit_active_;
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start

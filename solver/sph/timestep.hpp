@@ -21,7 +21,9 @@ namespace adl::sph {
 //    h/a, h/c_ms only), the explicit drift then steps past h^2/(2D): the hard case of issue 7
 //    that shows why the diffusion limit matters. The solver detects the growing sawtooth of
 //    B (stability.hpp) and stops with the cause.
-enum class TimestepMode { Paper, Diffusion, Rkl2, Courant };
+//  - implicit: the hydrodynamic terms (the ions' full velocity in h/|v|); the drift is
+//    linearised backward Euler over the step (implicit_drift.hpp), one banded solve a step.
+enum class TimestepMode { Paper, Diffusion, Rkl2, Courant, Implicit };
 
 struct TimestepTerms {
   static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -1,0 +1,246 @@
+#include "solver/sph/implicit_drift.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/sph/kernel.hpp"
+#include "solver/sph/neighbours.hpp"
+
+namespace adl::sph {
+namespace {
+// M4 w(q) and dw/dq for q < 2 (kernel.hpp), both at once
+inline void kernel_w_dw(double q, double& w, double& dw) {
+  if (q < 1.0) {
+    w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    dw = -3.0 * q + 2.25 * q * q;
+  } else if (q < 2.0) {
+    const double t = 2.0 - q;
+    w = 0.25 * t * t * t;
+    dw = -0.75 * t * t;
+  } else {
+    w = dw = 0.0;
+  }
+}
+// a row pointer shifted so that row[c] is the entry of column c (band row a, half-width w)
+inline double* band_row(std::vector<double>& m, long w, long a) {
+  return m.data() + size_t(a) * size_t(2 * w + 1) + w - a;
+}
+inline const double* band_row(const std::vector<double>& m, long w, long a) {
+  return m.data() + size_t(a) * size_t(2 * w + 1) + w - a;
+}
+}  // namespace
+
+void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in) {
+  const std::vector<double>& z = *s.z;
+  const std::vector<double>& h = *s.h;
+  const std::vector<double>& B = *s.B;
+  const std::vector<double>& m = *s.mass;
+  const std::vector<double>& rho_i = *s.rho_i;
+  const std::vector<std::uint8_t>& active = *s.active;
+  const long n = long(z.size());
+  n_ = size_t(n);
+  if (n == 0) return;
+  if (std::none_of(active.begin(), active.end(), [](std::uint8_t x) { return x != 0; })) {
+    w_ = wn_ = wv_ = 0;  // nothing drifts: J = 0
+    jac_.assign(n_, 0.0);
+    first_.resize(n_), last_.resize(n_);
+    for (long a = 0; a < n; ++a) first_[size_t(a)] = last_[size_t(a)] = a;
+    return;
+  }
+  const bool eq24 = in.formula == DriftFormula::Eq24;
+
+  // column extents of each row: the gather support of n_a, the pair set of the drift
+  lo_n_.resize(n_), hi_n_.resize(n_), lo_v_.resize(n_), hi_v_.resize(n_);
+  inv_h_.resize(n_);
+  long wn = 0, wv = 0;
+  for (long a = 0; a < n; ++a) {
+    inv_h_[size_t(a)] = 1.0 / h[size_t(a)];
+    const double r = kKernelSupport * h[size_t(a)];
+    long hi = a, lo = a;
+    while (hi + 1 < n && z[size_t(hi + 1)] - z[size_t(a)] < r) ++hi;
+    while (lo > 0 && z[size_t(a)] - z[size_t(lo - 1)] < r) --lo;
+    lo_n_[size_t(a)] = lo, hi_n_[size_t(a)] = hi;
+    lo_v_[size_t(a)] = lo, hi_v_[size_t(a)] = hi;  // the pairs include the gather set
+    wn = std::max(wn, std::max(hi - a, a - lo));
+  }
+  for_each_pair(z, h, [&](size_t a, size_t b, double) {  // a < b
+    lo_v_[b] = std::min(lo_v_[b], long(a));
+    hi_v_[a] = std::max(hi_v_[a], long(b));
+  });
+  for (long a = 0; a < n; ++a)
+    wv = std::max(wv, std::max(hi_v_[size_t(a)] - a, a - lo_v_[size_t(a)]));
+  wn_ = int(wn), wv_ = int(wv);
+
+  // dB/dz = Phi dn/dz: the frozen field's response, grad-h factor included; held ions'
+  // columns left zero
+  dn_.assign(n_ * size_t(2 * wn + 1), 0.0);
+  for (long a = 0; a < n; ++a) {
+    const double ih = inv_h_[size_t(a)], za = z[size_t(a)];
+    double* row = band_row(dn_, wn, a);
+    double sw = 1.0, swd = 1.0, diag = 0.0;  // sums of w and w + q dw/dq (self: w(0) = 1)
+    for (long b = lo_n_[size_t(a)]; b <= hi_n_[size_t(a)]; ++b) {
+      if (b == a) continue;
+      const double dz = za - z[size_t(b)];
+      double w, dw;
+      const double q = std::abs(dz) * ih;
+      kernel_w_dw(q, w, dw);
+      const double g = dz >= 0.0 ? dw : -dw;  // h^2/(2/3) dW(z_a - z_b, h_a)/dz_a
+      sw += w, swd += w + q * dw;
+      if (active[size_t(b)]) row[b] = -g;
+      diag += g;
+    }
+    row[a] = active[size_t(a)] ? diag : 0.0;
+    // n h = eta held: dn = (dn/dz) dz / Omega, Omega = 1 + (h/n) dn/dh = 1 - swd/sw
+    double omega = 1.0 - swd / sw;
+    if (!(omega > 0.1)) omega = 1.0;  // a degenerate neighbour set: the fixed-h response
+    const double scale = (*s.flux)[size_t(a)] * kKernelNorm1D * ih * ih / omega;
+    for (long c = lo_n_[size_t(a)]; c <= hi_n_[size_t(a)]; ++c) row[c] *= scale;
+  }
+
+  // dv_d/dB at fixed V_b, rho_i, rho_n, norm and kernel gradients (eq. 24 / 23)
+  dv_.assign(n_ * size_t(2 * wv + 1), 0.0);
+  norm_.assign(n_, 0.0);
+  mag_.assign(n_, 0.0);
+  for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
+    double w, dwa, dwb;
+    kernel_w_dw(std::abs(dz) * inv_h_[a], w, dwa);
+    kernel_w_dw(std::abs(dz) * inv_h_[b], w, dwb);
+    double g = 0.5 * kKernelNorm1D * (dwa * inv_h_[a] * inv_h_[a] + dwb * inv_h_[b] * inv_h_[b]);
+    if (dz < 0.0) g = -g;  // kernel_gradient_sym(dz, h_a, h_b)
+    const double Va = m[a] / rho_i[a], Vb = m[b] / rho_i[b];
+    norm_[a] -= Vb * dz * g;
+    norm_[b] -= Va * dz * g;
+    double* ra = band_row(dv_, wv, long(a));
+    double* rb = band_row(dv_, wv, long(b));
+    if (eq24) {  // d(B_b^2 - B_a^2) = 2 B_b dB_b - 2 B_a dB_a, in the rows of a and b
+      ra[b] += Vb * g * 2.0 * B[b];
+      ra[a] -= Vb * g * 2.0 * B[a];
+      rb[b] += Va * g * 2.0 * B[b];
+      rb[a] -= Va * g * 2.0 * B[a];
+    } else {  // mag_a = sum_b V_b B_b g_ab
+      ra[b] += Vb * g;
+      rb[a] -= Va * g;
+      mag_[a] += Vb * B[b] * g;
+      mag_[b] -= Va * B[a] * g;
+    }
+  });
+  for (long a = 0; a < n; ++a) {
+    const size_t ua = size_t(a);
+    const double k = 1.0 / (in.gamma_ad * (*s.rho_n)[ua]);
+    double row_scale, diag_add = 0.0;
+    if (eq24) {
+      const double norm = (in.gradient_correction && norm_[ua] > 0.0) ? norm_[ua] : 1.0;
+      row_scale = -k / (2.0 * in.mu0 * rho_i[ua] * norm);
+    } else {
+      row_scale = -k * B[ua] / (in.mu0 * rho_i[ua]);
+      diag_add = -k * mag_[ua] / (in.mu0 * rho_i[ua]);
+    }
+    if (!active[ua]) row_scale = 0.0, diag_add = 0.0;
+    double* row = band_row(dv_, wv, a);
+    for (long c = lo_v_[ua]; c <= hi_v_[ua]; ++c) row[c] *= row_scale;
+    row[a] += diag_add;
+  }
+
+  // J = dv_d/dB . dB/dz over the active rows; each row's column extent kept for the solve
+  w_ = wn_ + wv_;
+  const long w = w_;
+  jac_.assign(n_ * size_t(2 * w + 1), 0.0);
+  first_.resize(n_), last_.resize(n_);
+  for (long a = 0; a < n; ++a) {
+    first_[size_t(a)] = last_[size_t(a)] = a;
+    if (!active[size_t(a)]) continue;
+    double* ja = band_row(jac_, w, a);
+    const double* va = band_row(dv_, wv, a);
+    for (long b = lo_v_[size_t(a)]; b <= hi_v_[size_t(a)]; ++b) {
+      const double x = va[b];
+      if (x == 0.0) continue;
+      const double* nb = band_row(dn_, wn, b);
+      const long c0 = lo_n_[size_t(b)], c1 = hi_n_[size_t(b)];
+      for (long c = c0; c <= c1; ++c) ja[c] += x * nb[c];
+      first_[size_t(a)] = std::min(first_[size_t(a)], c0);
+      last_[size_t(a)] = std::max(last_[size_t(a)], c1);
+    }
+  }
+}
+
+void ImplicitDrift::multiply(const std::vector<double>& x, std::vector<double>& out) const {
+  const long w = w_, n = long(n_);
+  out.resize(n_);
+  for (long a = 0; a < n; ++a) {
+    const double* ja = band_row(jac_, w, a);
+    double acc = 0.0;
+    for (long c = first_[size_t(a)]; c <= last_[size_t(a)]; ++c) acc += ja[c] * x[size_t(c)];
+    out[size_t(a)] = acc;
+  }
+}
+
+bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) {
+  const long w = w_, n = long(n_);
+  sys_.resize(jac_.size());
+  for (size_t i = 0; i < jac_.size(); ++i) sys_[i] = -dt * jac_[i];
+  for (long a = 0; a < n; ++a) band_row(sys_, w, a)[a] += diagonal;
+  // banded Gaussian elimination without pivoting over each row's extent (I - dt J is close
+  // to I at small dt and diagonally heavy for the diffusion operator; a vanishing pivot
+  // reports failure). Without pivoting the fill stays inside the rows' profiles: row r's
+  // first column is kept, its last grows to the last of the rows eliminated into it.
+  last_work_ = last_;
+  for (long k = 0; k < n; ++k) {
+    const double* sk = band_row(sys_, w, k);
+    const double piv = sk[k];
+    const long ck = last_work_[size_t(k)];
+    double row = 0.0;
+    for (long c = k; c <= ck; ++c) row = std::max(row, std::abs(sk[c]));
+    if (!(std::abs(piv) > 1e-12 * row) || !std::isfinite(piv)) return false;
+    for (long r = k + 1; r <= std::min(n - 1, k + w); ++r) {
+      if (first_[size_t(r)] > k) continue;
+      double* sr = band_row(sys_, w, r);
+      if (sr[k] == 0.0) continue;
+      const double l = sr[k] /= piv;
+      for (long c = k + 1; c <= ck; ++c) sr[c] -= l * sk[c];
+      last_work_[size_t(r)] = std::max(last_work_[size_t(r)], ck);
+    }
+  }
+  for (long r = 1; r < n; ++r) {  // L y = rhs (unit lower)
+    const double* sr = band_row(sys_, w, r);
+    double acc = rhs[size_t(r)];
+    for (long k = first_[size_t(r)]; k < r; ++k) acc -= sr[k] * rhs[size_t(k)];
+    rhs[size_t(r)] = acc;
+  }
+  for (long r = n; r-- > 0;) {  // U x = y
+    const double* sr = band_row(sys_, w, r);
+    double acc = rhs[size_t(r)];
+    for (long c = r + 1; c <= last_work_[size_t(r)]; ++c) acc -= sr[c] * rhs[size_t(c)];
+    rhs[size_t(r)] = acc / sr[r];
+    if (!std::isfinite(rhs[size_t(r)])) return false;
+  }
+  return true;
+}
+
+bool ImplicitDrift::step(const ImplicitDriftState& s, const DriftInputs& in, double dt,
+                         double omega, const std::vector<double>& f,
+                         const std::vector<double>& f_prev, const std::vector<double>& dz_prev,
+                         std::vector<double>& dz) {
+  const size_t n = s.z->size();
+  const double w = omega;
+  dz.resize(n);
+  for (size_t k = 0; k < n; ++k)
+    dz[k] = w > 0.0 ? w * w / (1.0 + w) * dz_prev[k] + dt * ((1.0 + w) * f[k] - w * f_prev[k])
+                    : dt * f[k];
+  assemble(s, in);
+  if (w > 0.0) {
+    multiply(dz_prev, jdz_);
+    for (size_t k = 0; k < n; ++k) dz[k] -= w * dt * jdz_[k];
+  }
+  return solve(w > 0.0 ? (1.0 + 2.0 * w) / (1.0 + w) : 1.0, dt, dz);
+}
+
+std::vector<double> ImplicitDrift::jacobian_dense() const {
+  std::vector<double> d(n_ * n_, 0.0);
+  for (long a = 0; a < long(n_); ++a) {
+    const double* ja = band_row(jac_, w_, a);
+    for (long c = first_[size_t(a)]; c <= last_[size_t(a)]; ++c) d[size_t(a) * n_ + size_t(c)] = ja[c];
+  }
+  return d;
+}
+
+}  // namespace adl::sph

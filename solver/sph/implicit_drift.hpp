@@ -1,0 +1,72 @@
+#pragma once
+// Linearly implicit ion drift (sph_timestep=implicit).
+// The ions move at dz/dt = f(z) = v_n + v_d(z) (eq. 26), v_d from eq. (24) or (23) with
+// B = Phi n frozen into them (n the ions' SPH number density): the ambipolar drift is a
+// nonlinear diffusion of B (physics.md eq. 4), stiff at the inter-ion scale. A step is the
+// variable-step second-order semi-implicit BDF (SBDF2; Ascher, Ruuth & Wetton 1995, SIAM J.
+// Numer. Anal. 32, 797; Wang & Ruuth 2008 for variable steps), with J dz implicit and the
+// rest f - J z extrapolated, omega = dt / dt_prev:
+//   ((1+2w)/(1+w) I - dt J) dz = w^2/(1+w) dz_prev + dt [(1+w) f - w f_prev] - w dt J dz_prev,
+// and linearised backward Euler (I - dt J) dz = dt f where there is no previous step. Both
+// are consistent for any J; J need only hold the stiff part for stability, and holds the chain
+// z -> n -> B -> v_d at fixed prefactors:
+//   dn_a = (1/Omega_a) sum_b dW(z_a - z_b, h_a)/dz_a (dz_a - dz_b),  Omega_a = 1 + h_a/n_a dn_a/dh
+//   (n_a h_a = eta held: the grad-h factor), dB_a = Phi_a dn_a, and dv_d from dB with
+//   V_b = m_b/rho_i,b, rho_i, rho_n, the gradient-correction norm and the kernel gradients held.
+// What is left out (dV_b, dnorm, the moving kernel gradients, d rho_n/dz) multiplies the
+// smooth field difference across a kernel: h/L smaller than the kept part at the inter-ion
+// scale (tests/sph/test_sph_implicit.cpp measures both).
+// J is banded (the ions are sorted; half-width = two kernel supports in ion indices) and is
+// factored by Gaussian elimination over each row's extent, O(N w^2): Eigen has band storage
+// but no band solver.
+#include <cstdint>
+#include <vector>
+
+#include "solver/sph/ions.hpp"
+
+namespace adl::sph {
+
+struct ImplicitDriftState {
+  const std::vector<double>* z;       // sorted ion positions
+  const std::vector<double>* h;       // ion smoothing lengths (n_a h_a = eta)
+  const std::vector<double>* flux;    // Phi per ion (B = Phi n)
+  const std::vector<double>* B;       // frozen field
+  const std::vector<double>* mass;    // ion masses (eq. 22)
+  const std::vector<double>* rho_i;   // ion density (eq. 2)
+  const std::vector<double>* rho_n;   // neutral density at the ions
+  const std::vector<std::uint8_t>* active;  // 1: the ion drifts (cloud ions); 0: held
+};
+
+class ImplicitDrift {
+ public:
+  // Assembles J about the state. Rows and columns of held ions are zero (their displacement
+  // is explicit).
+  void assemble(const ImplicitDriftState& s, const DriftInputs& in);
+  // out = J x (after assemble)
+  void multiply(const std::vector<double>& x, std::vector<double>& out) const;
+  // Solves (c I - dt J) x = rhs in place (after assemble). Returns false when a pivot
+  // vanishes (the step is too long for the linearisation; the caller shortens it).
+  bool solve(double c, double dt, std::vector<double>& rhs);
+  // One step as above: omega > 0 SBDF2 with f_prev and dz_prev of the last step, omega = 0
+  // backward Euler; f the rate at the state (v of the drifting ions, v_n of the rest); dz gets
+  // the displacement. False: a vanishing pivot (shorten the step).
+  bool step(const ImplicitDriftState& s, const DriftInputs& in, double dt, double omega,
+            const std::vector<double>& f, const std::vector<double>& f_prev,
+            const std::vector<double>& dz_prev, std::vector<double>& dz);
+  int half_width() const { return w_; }  // of the last system (diagnostics, tests)
+
+  // J (dense, row-major n x n) of the last solve: for tests at small n only
+  std::vector<double> jacobian_dense() const;
+
+ private:
+  // band matrices, row a holding columns a - w .. a + w at a (2w + 1) + (c - a + w)
+  std::vector<double> dn_, dv_, jac_, sys_;  // dB/dz, dv_d/dB, J, factored c I - dt J
+  std::vector<double> norm_, mag_, inv_h_;   // per-ion sums of the drift, 1/h
+  std::vector<double> jdz_;                  // J dz_prev
+  std::vector<long> lo_n_, hi_n_, lo_v_, hi_v_;  // column extents of the rows of dn_, dv_
+  std::vector<long> first_, last_, last_work_;   // of J's rows (last_work_: after fill)
+  int wn_ = 0, wv_ = 0, w_ = 0;
+  size_t n_ = 0;
+};
+
+}  // namespace adl::sph
