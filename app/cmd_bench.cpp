@@ -1,5 +1,5 @@
 // adlayer bench: wall time against error (issue 7). For the SPH, every time-step method
-// (the values of sph_timestep, and "nodrift": rkl2 with the ambipolar drift off) and every N,
+// (the values of sph_timestep, and "nodrift": the default implicit mode with the drift off) and every N,
 // the median wall time of --repeats runs to t~, the steps, the time per particle-step and the
 // L1_rel error of B(z) over |z| <= 3 z_inf against the dynamic grid (grid_edge=truncated, its
 // default resolution). For grid and fd the same over their resolution, against their finest run.
@@ -72,7 +72,7 @@ std::string outcome_text(const TimedRun& r) {
 struct Options {
   std::vector<std::string> solvers = {"sph"};
   std::vector<long> n;
-  std::vector<std::string> methods = {"diffusion", "rkl2"};
+  std::vector<std::string> methods = {"implicit", "rkl2", "diffusion"};
   double t = 1.0;
   int repeats = 3;
   long paper_steps = 2000;
@@ -220,8 +220,8 @@ int run_bench(const std::vector<std::string>& args, const std::string& command_l
           Params p = o.params;
           p.set("sph_particles", double(n));
           const bool paper = method == "paper";
-          if (method == "nodrift") {
-            p.set("sph_timestep", "rkl2");
+          if (method == "nodrift") {  // the default mode (implicit) without the drift
+            p.set("sph_timestep", "implicit");
             p.set("sph_drift", "false");
           } else {
             p.set("sph_timestep", method);
@@ -511,7 +511,7 @@ int run_bench(const std::vector<std::string>& args, const std::string& command_l
 }  // namespace
 
 ADL_COMMAND("bench",
-            "[--solver sph|grid|fd|all] [--N 250,500,...] [--methods diffusion,rkl2,paper,nodrift] "
+            "[--solver sph|grid|fd|all] [--N 250,500,...] [--methods implicit,rkl2,diffusion,paper,nodrift,courant] "
             "[--t T] [--repeats R] [--paper-steps K] [--max-wall S] [--set NAME=VALUE]... "
             "[--out DIR] [--markdown FILE] [--figure FILE.png] [--size WxH]",
             "wall time against the error of B(z) per method and resolution (issue 7): markdown "

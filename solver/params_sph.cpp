@@ -21,13 +21,14 @@ std::vector<ParamSpec> sph_param_specs() {
       {"sph_gradient_correction", "1", K::Boolean, 1, 0, 1,
        "normalise the field gradient of the drift by the SPH estimate of dz/dz (exact for a "
        "linear B^2, also at free edges); false: eqs. (23)-(24) as printed", "sph"},
-      {"sph_timestep", "1", K::Choice, 2, 0, 4,
+      {"sph_timestep", "1", K::Choice, 4, 0, 4,
        "time step: paper = eq. (27) with the ion Alfven term; diffusion = eq. (27) without it "
        "plus the explicit ambipolar limit h^2/2D and the neutral magnetosonic limit; rkl2 = "
        "the hydrodynamic terms only, the ion drift super-time-stepped over the step (RKL2, "
        "Meyer, Balsara & Aslam 2014); courant = eq. (27) without the ion Alfven term and "
-       "without the diffusion limit (unstable: detected and stopped, a hard case); implicit = "
-       "the hydrodynamic terms, the drift linearised backward Euler (one banded solve a step)",
+       "without the diffusion limit (unstable: detected and stopped, a hard case); implicit "
+       "(default) = the hydrodynamic terms only, the ion drift by second-order semi-implicit "
+       "BDF with its banded Jacobian (one banded solve a step)",
        "sph", {"paper", "diffusion", "rkl2", "courant", "implicit"}},
       {"sph_courant", "1", K::Real, 0.6, 1e-3, 2.0,
        "Courant number C_cour of eq. (27) (the paper: 0.8 with h ~ 1.2 spacings; at the default "

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
@@ -20,6 +22,11 @@ inline void kernel_w_dw(double q, double& w, double& dw) {
   } else {
     w = dw = 0.0;
   }
+}
+// d2w/dq2 for q < 2
+inline double kernel_d2w(double q) {
+  if (q < 1.0) return -3.0 + 4.5 * q;
+  return q < 2.0 ? 1.5 * (2.0 - q) : 0.0;
 }
 // a row pointer shifted so that row[c] is the entry of column c (band row a, half-width w)
 inline double* band_row(std::vector<double>& m, long w, long a) {
@@ -51,6 +58,10 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
 
   // column extents of each row: the gather support of n_a, the pair set of the drift
   lo_n_.resize(n_), hi_n_.resize(n_), lo_v_.resize(n_), hi_v_.resize(n_);
+  clo_n_.resize(n_), chi_n_.resize(n_);
+  const auto map_of = [&](long b) {
+    return s.position_map ? (*s.position_map)[size_t(b)] : PositionMap{{b, b}, {1.0, 0.0}};
+  };
   inv_h_.resize(n_);
   long wn = 0, wv = 0;
   for (long a = 0; a < n; ++a) {
@@ -61,7 +72,14 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     while (lo > 0 && z[size_t(a)] - z[size_t(lo - 1)] < r) --lo;
     lo_n_[size_t(a)] = lo, hi_n_[size_t(a)] = hi;
     lo_v_[size_t(a)] = lo, hi_v_[size_t(a)] = hi;  // the pairs include the gather set
-    wn = std::max(wn, std::max(hi - a, a - lo));
+    long cl = a, ch = a;  // the columns the neighbours' displacements map to
+    for (long b = lo; b <= hi; ++b) {
+      const PositionMap pm = map_of(b);
+      for (int i = 0; i < 2; ++i)
+        if (pm.weight[i] != 0.0) cl = std::min(cl, pm.source[i]), ch = std::max(ch, pm.source[i]);
+    }
+    clo_n_[size_t(a)] = cl, chi_n_[size_t(a)] = ch;
+    wn = std::max(wn, std::max(ch - a, a - cl));
   }
   for_each_pair(z, h, [&](size_t a, size_t b, double) {  // a < b
     lo_v_[b] = std::min(lo_v_[b], long(a));
@@ -71,13 +89,19 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     wv = std::max(wv, std::max(hi_v_[size_t(a)] - a, a - lo_v_[size_t(a)]));
   wn_ = int(wn), wv_ = int(wv);
 
-  // dB/dz = Phi dn/dz: the frozen field's response, grad-h factor included; held ions'
-  // columns left zero
+  // dn/dz: the number density's response, grad-h factor included; held ions' columns zero
   dn_.assign(n_ * size_t(2 * wn + 1), 0.0);
+  hfac_.resize(n_);
   for (long a = 0; a < n; ++a) {
     const double ih = inv_h_[size_t(a)], za = z[size_t(a)];
     double* row = band_row(dn_, wn, a);
     double sw = 1.0, swd = 1.0, diag = 0.0;  // sums of w and w + q dw/dq (self: w(0) = 1)
+    const auto add = [&](long b, double value) {  // into the columns b's displacement follows
+      const PositionMap pm = map_of(b);
+      for (int i = 0; i < 2; ++i)
+        if (pm.weight[i] != 0.0 && active[size_t(pm.source[i])])
+          row[pm.source[i]] += value * pm.weight[i];
+    };
     for (long b = lo_n_[size_t(a)]; b <= hi_n_[size_t(a)]; ++b) {
       if (b == a) continue;
       const double dz = za - z[size_t(b)];
@@ -86,15 +110,17 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
       kernel_w_dw(q, w, dw);
       const double g = dz >= 0.0 ? dw : -dw;  // h^2/(2/3) dW(z_a - z_b, h_a)/dz_a
       sw += w, swd += w + q * dw;
-      if (active[size_t(b)]) row[b] = -g;
+      add(b, -g);
       diag += g;
     }
-    row[a] = active[size_t(a)] ? diag : 0.0;
+    add(a, diag);
     // n h = eta held: dn = (dn/dz) dz / Omega, Omega = 1 + (h/n) dn/dh = 1 - swd/sw
     double omega = 1.0 - swd / sw;
     if (!(omega > 0.1)) omega = 1.0;  // a degenerate neighbour set: the fixed-h response
-    const double scale = (*s.flux)[size_t(a)] * kKernelNorm1D * ih * ih / omega;
-    for (long c = lo_n_[size_t(a)]; c <= hi_n_[size_t(a)]; ++c) row[c] *= scale;
+    const double scale = kKernelNorm1D * ih * ih / omega;
+    // dh_a = -(h_a / n_a) dn_a (eq. 23's gradients move with h)
+    hfac_[size_t(a)] = -h[size_t(a)] / (kKernelNorm1D * ih * sw);
+    for (long c = clo_n_[size_t(a)]; c <= chi_n_[size_t(a)]; ++c) row[c] *= scale;
   }
 
   // dv_d/dB at fixed V_b, rho_i, rho_n, norm and kernel gradients (eq. 24 / 23)
@@ -141,7 +167,9 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     row[a] += diag_add;
   }
 
-  // J = dv_d/dB . dB/dz over the active rows; each row's column extent kept for the solve
+  // J = dv_d/dB . dB/dn . dn/dz over the active rows, dB_b = factor_b dn_source(b) (the ion's
+  // own Phi_b dn_b, or a boundary ion's copy of the edge ion's field); each row's column extent
+  // kept for the solve
   w_ = wn_ + wv_;
   const long w = w_;
   jac_.assign(n_ * size_t(2 * w + 1), 0.0);
@@ -152,14 +180,50 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     double* ja = band_row(jac_, w, a);
     const double* va = band_row(dv_, wv, a);
     for (long b = lo_v_[size_t(a)]; b <= hi_v_[size_t(a)]; ++b) {
-      const double x = va[b];
+      const double x = va[b] * (s.field_factor ? (*s.field_factor)[size_t(b)] : (*s.flux)[size_t(b)]);
       if (x == 0.0) continue;
-      const double* nb = band_row(dn_, wn, b);
-      const long c0 = lo_n_[size_t(b)], c1 = hi_n_[size_t(b)];
+      const long src = s.field_source ? (*s.field_source)[size_t(b)] : b;
+      const double* nb = band_row(dn_, wn, src);
+      const long c0 = clo_n_[size_t(src)], c1 = chi_n_[size_t(src)];
       for (long c = c0; c <= c1; ++c) ja[c] += x * nb[c];
       first_[size_t(a)] = std::min(first_[size_t(a)], c0);
       last_[size_t(a)] = std::max(last_[size_t(a)], c1);
     }
+    first_[size_t(a)] = std::min(first_[size_t(a)], lo_v_[size_t(a)]);
+    last_[size_t(a)] = std::max(last_[size_t(a)], hi_v_[size_t(a)]);
+  }
+  // eq. (23) sums B_b itself, not a difference, against the kernel gradient g_ab: the
+  // gradient's own change, by the motion (d2W/dz2 (dz_a - dz_b)) and by the adaptive h of both
+  // ions (dg/dh dh), is as large as the field's response and is kept
+  if (!eq24) {
+    for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
+      const double ia = inv_h_[a], ib = inv_h_[b], qa = std::abs(dz) * ia, qb = std::abs(dz) * ib;
+      const double sgn = dz >= 0.0 ? 1.0 : -1.0;
+      const double g2 = 0.5 * kKernelNorm1D * (kernel_d2w(qa) * ia * ia * ia +
+                                               kernel_d2w(qb) * ib * ib * ib);
+      double w_, dwa, dwb;
+      kernel_w_dw(qa, w_, dwa);
+      kernel_w_dw(qb, w_, dwb);
+      // d g_ab / d h_x = -(1/2) sgn (2/3) / h_x^3 (2 dw + q d2w)
+      const double gha = -0.5 * sgn * kKernelNorm1D * ia * ia * ia * (2.0 * dwa + qa * kernel_d2w(qa));
+      const double ghb = -0.5 * sgn * kKernelNorm1D * ib * ib * ib * (2.0 * dwb + qb * kernel_d2w(qb));
+      // row a: dmag_a = V_b B_b dg_ab; row b: dmag_b = -V_a B_a dg_ab; dv_r = -B_r k_r dmag_r
+      // (the h of boundary ions is a copy, held)
+      using Row = std::tuple<size_t, size_t, double>;
+      for (const auto& [r, o, sign] : {Row{a, b, 1.0}, Row{b, a, -1.0}}) {
+        if (!active[r]) continue;
+        const double x = -sign * B[r] / (in.mu0 * in.gamma_ad * rho_i[r] * (*s.rho_n)[r]) *
+                         m[o] / rho_i[o] * B[o];
+        double* jr = band_row(jac_, w, long(r));
+        jr[a] += x * g2;  // d(dz) = dz_a - dz_b
+        if (active[b]) jr[b] -= x * g2;
+        for (const auto& [p, gh] : {std::pair<size_t, double>{a, gha}, {b, ghb}}) {
+          const double* np = band_row(dn_, wn, long(p));
+          const double y = x * gh * hfac_[p];
+          for (long c = clo_n_[p]; c <= chi_n_[p]; ++c) jr[c] += y * np[c];
+        }
+      }
+    });
   }
 }
 

@@ -13,9 +13,11 @@
 //   dn_a = (1/Omega_a) sum_b dW(z_a - z_b, h_a)/dz_a (dz_a - dz_b),  Omega_a = 1 + h_a/n_a dn_a/dh
 //   (n_a h_a = eta held: the grad-h factor), dB_a = Phi_a dn_a, and dv_d from dB with
 //   V_b = m_b/rho_i,b, rho_i, rho_n, the gradient-correction norm and the kernel gradients held.
-// What is left out (dV_b, dnorm, the moving kernel gradients, d rho_n/dz) multiplies the
-// smooth field difference across a kernel: h/L smaller than the kept part at the inter-ion
-// scale (tests/sph/test_sph_implicit.cpp measures both).
+// What is left out (dV_b, dnorm, d rho_n/dz, and in eq. 24 the moving kernel gradients)
+// multiplies the smooth field difference across a kernel: h/L smaller than the kept part at
+// the inter-ion scale. Eq. (23) sums B_b itself against the kernel gradient, so there the
+// gradient's motion (d2W/dz2) is kept. tests/sph/test_sph_implicit.cpp measures J against
+// finite differences.
 // J is banded (the ions are sorted; half-width = two kernel supports in ion indices) and is
 // factored by Gaussian elimination over each row's extent, O(N w^2): Eigen has band storage
 // but no band solver.
@@ -26,6 +28,13 @@
 
 namespace adl::sph {
 
+// dz_k = weight[0] dz_source[0] + weight[1] dz_source[1]: an ion whose position is set from
+// others (a boundary ion placed at the edge spacing); {k, k}, {1, 0} for an ion of its own
+struct PositionMap {
+  long source[2];
+  double weight[2];
+};
+
 struct ImplicitDriftState {
   const std::vector<double>* z;       // sorted ion positions
   const std::vector<double>* h;       // ion smoothing lengths (n_a h_a = eta)
@@ -35,6 +44,12 @@ struct ImplicitDriftState {
   const std::vector<double>* rho_i;   // ion density (eq. 2)
   const std::vector<double>* rho_n;   // neutral density at the ions
   const std::vector<std::uint8_t>* active;  // 1: the ion drifts (cloud ions); 0: held
+  // dB_k = field_factor_k dn_{field_source_k}: Phi_k and k for an ion whose field is its own
+  // Phi n; for a boundary ion that copies the edge ion's field, the edge ion and its Phi (x
+  // the scaling); 0 where the field does not follow the ions. Null: every ion its own.
+  const std::vector<long>* field_source = nullptr;
+  const std::vector<double>* field_factor = nullptr;
+  const std::vector<PositionMap>* position_map = nullptr;  // null: every ion its own
 };
 
 class ImplicitDrift {
@@ -63,7 +78,9 @@ class ImplicitDrift {
   std::vector<double> dn_, dv_, jac_, sys_;  // dB/dz, dv_d/dB, J, factored c I - dt J
   std::vector<double> norm_, mag_, inv_h_;   // per-ion sums of the drift, 1/h
   std::vector<double> jdz_;                  // J dz_prev
-  std::vector<long> lo_n_, hi_n_, lo_v_, hi_v_;  // column extents of the rows of dn_, dv_
+  std::vector<double> hfac_;                 // dh_a per unit of (row a of dn_) dz
+  std::vector<long> lo_n_, hi_n_, lo_v_, hi_v_;  // neighbour extents of the rows of dn_, dv_
+  std::vector<long> clo_n_, chi_n_;              // column extents of dn_'s rows
   std::vector<long> first_, last_, last_work_;   // of J's rows (last_work_: after fill)
   int wn_ = 0, wv_ = 0, w_ = 0;
   size_t n_ = 0;

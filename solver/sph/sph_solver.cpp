@@ -521,12 +521,45 @@ void SphSolver::drift_ions_rkl2(double dt) {
 // mode.
 void SphSolver::drift_ions_implicit(double dt) {
   const size_t n = i_.size();
-  const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0;
+  // variable-step BDF2 is zero-stable for dt/dt_prev < 1 + 2^1/2 only: after a step cut short
+  // to an output time the next step is backward Euler (frames every few steps went unstable)
+  constexpr double kMaxStepRatio = 2.0;
+  const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0 &&
+                    dt <= kMaxStepRatio * dt_prev_;
   implicit_active_.resize(n);
   for (size_t k = 0; k < n; ++k) implicit_active_[k] = cfg_.drift && is_cloud(i_.flag[k]) ? 1 : 0;
   const DriftInputs din = drift_inputs();
-  const ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
-                              &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};
+  // the field's response: cloud and envelope ions their own Phi n; boundary ions as
+  // extrapolate_boundary_field sets them (envelope: from rho_n alone; constant: the edge
+  // ion's; alpha: the edge ion's x (rho_n / rho_n,edge)^1/2)
+  // ion, and positions at the edge spacing (rebuild_boundary_ions): z_lo-j = z_lo - j
+  // (z_lo+1 - z_lo), z_hi+j = z_hi + j (z_hi - z_hi-1)
+  implicit_source_.resize(n);
+  implicit_factor_.resize(n);
+  implicit_position_.resize(n);
+  const size_t nb = boundary_ions_per_side_, lo = nb, hi = n - nb - 1;
+  for (size_t k = 0; k < n; ++k) {
+    implicit_source_[k] = long(k);
+    implicit_factor_[k] = i_.flux[k];
+    implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
+    if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
+    const size_t edge = k < lo ? lo : hi;
+    const double j = k < lo ? double(lo - k) : double(k - hi);
+    implicit_position_[k] = {{long(edge), long(k < lo ? lo + 1 : hi - 1)}, {1.0 + j, -j}};
+    implicit_source_[k] = long(edge);
+    switch (cfg_.boundary_field) {
+      case SphConfig::BoundaryField::Envelope: implicit_factor_[k] = 0.0; break;
+      case SphConfig::BoundaryField::Alpha:
+        implicit_factor_[k] = i_.flux[edge] * std::sqrt(i_.rho_n[k] / i_.rho_n[edge]);
+        break;
+      default: implicit_factor_[k] = i_.flux[edge];
+    }
+  }
+  ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
+                        &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};
+  st.field_source = &implicit_source_;
+  st.field_factor = &implicit_factor_;
+  st.position_map = &implicit_position_;
   if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev_ : 0.0, i_.v, i_.v_prev, i_.dz_prev,
                       implicit_dz_))
     throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(time()) +

@@ -36,7 +36,7 @@ struct SphConfig {
   bool drift = true;
   bool gravity = true;  // eq. (25) on the neutrals
   DriftFormula drift_formula = DriftFormula::Eq24;
-  TimestepMode timestep = TimestepMode::Rkl2;
+  TimestepMode timestep = TimestepMode::Implicit;
   Integrator integrator = Integrator::Kdk;
   double courant = 0.6, eta = 2.0, h_tolerance = 1e-6;
   Viscosity viscosity, ion_viscosity;
@@ -207,6 +207,9 @@ class SphSolver final : public Solver {
   std::vector<double> implicit_dz_;
   bool implicit_history_ = false;  // the last step was an implicit one (BDF2 has its data)
   std::vector<std::uint8_t> implicit_active_;
+  std::vector<long> implicit_source_;   // whose field each ion's field follows
+  std::vector<double> implicit_factor_;
+  std::vector<PositionMap> implicit_position_;  // whose displacements each ion's follows
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start

@@ -13,15 +13,13 @@
 #include "solver/norms.hpp"
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
+#include "tests/sph/barenblatt.hpp"
 
 using namespace adl::sph;
 
 namespace {
 
-double barenblatt(double z, double t, double c) {
-  const double s = c - z * z / (12.0 * std::sqrt(t));
-  return s > 0.0 ? std::pow(t, -0.25) * std::sqrt(s) : 0.0;
-}
+double barenblatt(double z, double t, double c) { return barenblatt::exact(z, t, c); }
 
 struct BarenblattRun {
   double L1 = 0, L1_rel = 0, L1_interior = 0;
@@ -32,24 +30,10 @@ BarenblattRun run_barenblatt(int n, DriftFormula formula, bool corrected) {
   const double c = 1.0, t0 = 1.0, t1 = 2.0;
   // mu0 = rho_i = rho_n = 1 and gamma = 1/3 make k = 1
   const double mu0 = 1.0, gamma = 1.0 / 3.0, rho_i0 = 1.0, rho_n0 = 1.0;
-  // equal-flux ions: cumulative flux fraction of the semi-ellipse, inverted by bisection
-  const double zf = std::sqrt(12.0 * c * std::sqrt(t0));
-  const double total = std::pow(t0, -0.25) * std::sqrt(c) * zf * M_PI / 2.0;
-  std::vector<double> z(n), flux(n, total / n);
-  for (int k = 0; k < n; ++k) {
-    const double target = (k + 0.5) / n;
-    double lo = -1.0, hi = 1.0;
-    for (int it = 0; it < 80; ++it) {
-      const double u = 0.5 * (lo + hi);
-      const double F = (u * std::sqrt(1.0 - u * u) + std::asin(u) + M_PI / 2.0) / M_PI;
-      (F < target ? lo : hi) = u;
-    }
-    z[k] = 0.5 * (lo + hi) * zf;
-  }
-  std::vector<double> h(n), number, B, rho_i(n, rho_i0), rho_n(n, rho_n0), mass(n), rho_sum;
-  std::vector<double> v(n, 0.0), v_prev(n, 0.0), vd;
-  for (int k = 0; k < n; ++k)
-    h[k] = 1.2 * (k + 1 < n ? z[k + 1] - z[k] : z[k] - z[k - 1]), mass[k] = rho_i0 * h[k] / 1.2;
+  barenblatt::Ions ions = barenblatt::initial(n, t0, c, 1.2, rho_i0, rho_n0);
+  std::vector<double>&z = ions.z, &flux = ions.flux, &h = ions.h, &mass = ions.mass;
+  std::vector<double>&rho_i = ions.rho_i, &rho_n = ions.rho_n;
+  std::vector<double> number, B, rho_sum, v(size_t(n), 0.0), v_prev(size_t(n), 0.0), vd;
   DriftInputs in;
   in.gamma_ad = gamma;
   in.mu0 = mu0;

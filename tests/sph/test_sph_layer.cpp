@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -190,7 +191,7 @@ TEST(SphLayer, FluxIntegralHeldWhileNoIonLeaves) {
 }
 
 TEST(SphLayer, Rkl2DriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
-  // sph_timestep=rkl2 (the default): the step is set by the hydrodynamic terms only and the
+  // sph_timestep=rkl2: the step is set by the hydrodynamic terms only and the
   // ion drift is super-time-stepped (RKL2, Meyer, Balsara & Aslam 2014) over it. It must give
   // the field of the explicit diffusion-mode run (step C h^2/2D) with far fewer steps.
   constexpr double kModesBTol = 5e-4;      // rkl2 against diffusion mode, B L1_rel
@@ -214,6 +215,87 @@ TEST(SphLayer, Rkl2DriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
   EXPECT_LT(double(dr.steps) * kMinStepRatio, double(de.steps));
   EXPECT_NEAR(dr.get("flux_carried") + dr.get("flux_escaped"),
               de.get("flux_carried") + de.get("flux_escaped"), 1e-12 * de.get("flux_carried"));
+}
+
+TEST(SphLayer, ImplicitDriftMatchesDiffusionModeWithStepsFarAboveTheExplicitLimit) {
+  // sph_timestep=implicit (the default): the step is set by the hydrodynamic terms (the ions'
+  // full velocity included) and the drift is SBDF2 with its banded Jacobian. It must give the
+  // field of the explicit diffusion-mode run, and of the rkl2 run, with far fewer steps.
+  constexpr double kModesBTol = 5e-4;      // implicit against diffusion mode, B L1_rel
+  constexpr double kMinStepRatio = 5.0;    // diffusion-mode steps / implicit steps
+  Params p = layer_params(1000);
+  p.set("sph_timestep", std::string("diffusion"));
+  sph::SphSolver explicit_run(p);
+  explicit_run.advance_to(0.1);
+  p.set("sph_timestep", std::string("implicit"));
+  sph::SphSolver implicit_run(p);
+  implicit_run.advance_to(0.1);
+  const Diagnostics de = explicit_run.diagnostics(), di = implicit_run.diagnostics();
+  const Profile pe = explicit_run.profile(), pi = implicit_run.profile();
+  const double z_inf_tilde = 1.0 + p.real("alpha0");
+  const double diff =
+      error_norms(pi.z, pi.B, pe.z, pe.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
+  std::printf("N = 1000, t~ = 0.1: implicit %ld steps, diffusion mode %ld steps; B implicit vs "
+              "diffusion L1_rel = %.2e\n", di.steps, de.steps, diff);
+  EXPECT_LT(diff, kModesBTol);
+  EXPECT_LT(double(di.steps) * kMinStepRatio, double(de.steps));
+  EXPECT_NEAR(di.get("flux_carried") + di.get("flux_escaped"),
+              de.get("flux_carried") + de.get("flux_escaped"), 1e-12 * de.get("flux_carried"));
+}
+
+TEST(SphLayer, ImplicitStepErrorIsSmallAgainstTheSpatialError) {
+  // The same run with the Courant number cut 16x: at the default C = 0.6 the step adds a
+  // small part of the error that N = 500 has against the converged grid (5.98e-3 at t~ = 1,
+  // docs/validation.md). The difference does fall with C (printed), but not at a clean order:
+  // the escape events at the edge fall on the step grid. The SBDF2 step itself is second
+  // order (test_sph_implicit, Barenblatt).
+  constexpr double kStepErrorTol = 3e-4;  // B L1_rel, C = 0.6 against C = 0.0375, t~ = 0.1
+  Params p = layer_params(500);
+  std::vector<Profile> runs;
+  std::vector<long> steps;
+  for (double c : {0.6, 0.3, 0.0375}) {
+    p.set("sph_courant", c);
+    sph::SphSolver s(p);
+    s.advance_to(0.1);
+    runs.push_back(s.profile());
+    steps.push_back(s.diagnostics().steps);
+  }
+  const Profile& ref = runs.back();
+  const double z_inf_tilde = 1.0 + p.real("alpha0");
+  const auto err = [&](const Profile& r) {
+    return error_norms(r.z, r.B, ref.z, ref.B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
+  };
+  const double e1 = err(runs[0]), e2 = err(runs[1]);
+  std::printf("N = 500, t~ = 0.1, implicit: C = 0.6 / 0.3 (%ld / %ld steps) against C = 0.0375 "
+              "(%ld steps): B L1_rel %.2e %.2e\n", steps[0], steps[1], steps[2], e1, e2);
+  EXPECT_LT(e1, kStepErrorTol);
+  EXPECT_LT(e2, e1);
+}
+
+TEST(SphLayer, ImplicitHardCaseFastDiffusion) {
+  // alpha0 = 10 and C x 0.01 (the drift 100x faster against the dynamics): the rkl2 mode
+  // needs 30+ stages a step there; the implicit step needs one solve. It must finish, keep its
+  // books and agree with the diffusion mode. Measured: 8 steps to t~ = 0.3 (the ions' own
+  // h/|v| limits them) differ by 1.35e-3, 26 steps (C = 0.15) by 1.1e-4; rkl2: 1.0e-4.
+  constexpr double kModesBTol = 2.5e-3;  // implicit against diffusion mode, B L1_rel
+  Params p = layer_params(500);
+  p.set("alpha0", 10.0);
+  p.set("ion_c", 7.5e-17);
+  sph::SphSolver s(p);
+  const Diagnostics d0 = s.diagnostics();
+  s.advance_to(0.3);
+  p.set("sph_timestep", std::string("diffusion"));
+  sph::SphSolver e(p);
+  e.advance_to(0.3);
+  const Diagnostics d = s.diagnostics(), de = e.diagnostics();
+  const Profile ps = s.profile(), pe = e.profile();
+  const double diff = error_norms(ps.z, ps.B, pe.z, pe.B, {3.0 * 11.0, Parity::Symmetric}).L1_rel;
+  std::printf("alpha0 = 10, C x 0.01, N = 500: t~ = 0.3 in %ld implicit steps (diffusion mode "
+              "%ld), B vs diffusion mode %.2e, %g ions escaped\n", d.steps, de.steps, diff,
+              d.get("escaped"));
+  EXPECT_LT(diff, kModesBTol);
+  EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
+              d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
 }
 
 TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
@@ -297,6 +379,7 @@ TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
   Params p = layer_params(1000);
   p.set("alpha0", 10.0);
   p.set("ion_c", 7.5e-17);
+  p.set("sph_timestep", std::string("rkl2"));
   sph::SphSolver s(p);
   const Diagnostics d0 = s.diagnostics();
   s.advance_to(0.3);

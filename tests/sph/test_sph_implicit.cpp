@@ -1,0 +1,230 @@
+// The implicit drift (solver/sph/implicit_drift.hpp) on the Barenblatt problem of the
+// ambipolar term alone (tests/sph/barenblatt.hpp): its Jacobian against finite differences
+// of the SPH drift, its banded solve against a dense LU, and its time integration (SBDF2)
+// against the exact solution: stable far beyond the explicit limit and second order in dt.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <utility>
+
+#include "solver/norms.hpp"
+#include "solver/sph/implicit_drift.hpp"
+#include "solver/sph/ions.hpp"
+#include "tests/sph/barenblatt.hpp"
+
+using namespace adl::sph;
+
+namespace {
+
+constexpr double kC = 1.0, kT0 = 1.0, kT1 = 2.0, kEta = 1.2;
+
+DriftInputs inputs(DriftFormula formula, bool corrected) {
+  DriftInputs in;
+  in.gamma_ad = 1.0 / 3.0;  // with mu0 = rho_i = rho_n = 1: k = 1
+  in.mu0 = 1.0;
+  in.formula = formula;
+  in.viscosity = {0.0, 0.0};
+  in.gradient_correction = corrected;
+  return in;
+}
+
+// the drift of the ions at positions z: frozen field (adaptive h), masses held (as J holds
+// them) or updated by eq. (22)
+struct Drift {
+  Drift(barenblatt::Ions i, DriftInputs d) : ions(std::move(i)), in(d) {}
+  barenblatt::Ions ions;
+  DriftInputs in;
+  std::vector<double> number, B, rho_sum, v, vd;
+  bool update_masses = true;
+  void evaluate() {
+    frozen_field(ions.z, ions.flux, ions.h, number, B, kEta, 1e-12);
+    if (update_masses) update_ion_masses(ions.z, ions.h, ions.rho_i, ions.mass, rho_sum);
+    v.assign(ions.z.size(), 0.0);
+    drift_velocity(ions.z, ions.h, ions.mass, ions.rho_i, B, v, ions.rho_n, in, vd);
+  }
+  ImplicitDriftState state(const std::vector<std::uint8_t>& active) const {
+    return {&ions.z, &ions.h, &ions.flux, &B, &ions.mass, &ions.rho_i, &ions.rho_n, &active};
+  }
+};
+
+struct JacobianCheck {
+  double frobenius = 0.0;     // ||J - J_fd||_F / ||J_fd||_F over the interior rows
+  double radius = 0.0;        // spectral radius of J ...
+  double radius_fd = 0.0;     // ... and of the finite-difference Jacobian
+  double dilation = 0.0;      // relative L2 of J dz - J_fd dz for the smooth dz = z
+};
+
+// J against the central-difference Jacobian of the SPH drift (frozen field with adaptive h,
+// eq. 24/23), rows inside 70% of the front (away from the degenerate edge B -> 0)
+JacobianCheck check_jacobian(DriftFormula formula, bool corrected) {
+  const int n = 100;
+  Drift d(barenblatt::initial(n, kT0, kC, kEta, 1.0, 1.0), inputs(formula, corrected));
+  d.update_masses = false;
+  d.evaluate();
+  const std::vector<std::uint8_t> active(size_t(n), 1);
+  ImplicitDrift imp;
+  imp.assemble(d.state(active), d.in);
+  const std::vector<double> Jv = imp.jacobian_dense();
+  Eigen::MatrixXd J(n, n), F(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int c = 0; c < n; ++c) J(a, c) = Jv[size_t(a * n + c)];
+  const barenblatt::Ions base = d.ions;
+  const double eps = 1e-7 * (base.z[1] - base.z[0]);
+  for (int c = 0; c < n; ++c) {
+    std::vector<double> vp;
+    for (double sgn : {1.0, -1.0}) {
+      d.ions = base;
+      d.ions.z[size_t(c)] += sgn * eps;
+      d.evaluate();
+      if (sgn > 0) vp = d.vd;
+      else
+        for (int a = 0; a < n; ++a) F(a, c) = (vp[size_t(a)] - d.vd[size_t(a)]) / (2.0 * eps);
+    }
+  }
+  const double zf = barenblatt::front(kT0, kC);
+  Eigen::VectorXd interior(n), z(n);
+  for (int a = 0; a < n; ++a) {
+    interior(a) = std::abs(base.z[size_t(a)]) < 0.7 * zf ? 1.0 : 0.0;
+    z(a) = base.z[size_t(a)];
+  }
+  JacobianCheck r;
+  r.frobenius = (interior.asDiagonal() * (J - F)).norm() / (interior.asDiagonal() * F).norm();
+  r.radius = J.eigenvalues().cwiseAbs().maxCoeff();
+  r.radius_fd = F.eigenvalues().cwiseAbs().maxCoeff();
+  r.dilation = (interior.asDiagonal() * ((J - F) * z)).norm() / (interior.asDiagonal() * (F * z)).norm();
+  return r;
+}
+
+}  // namespace
+
+TEST(ImplicitDrift, JacobianHoldsTheStiffPartOfTheDrift) {
+  // The SBDF2 step is consistent for any J but stable only if J holds the stiff part: the
+  // short-wavelength response that dominates the Jacobian's norm and sets its spectral radius.
+  // For a smooth displacement (a dilation) the left-out terms (dV, dnorm, the moving kernel
+  // gradients) are of the order of the kept ones: reported, not required.
+  constexpr double kFrobeniusTol = 0.1;  // ||J - J_fd||_F / ||J_fd||_F
+  constexpr double kRadiusTol = 0.1;     // relative difference of the spectral radii
+  for (const auto& [formula, corrected, name] :
+       {std::tuple{DriftFormula::Eq24, true, "eq. (24) corrected"},
+        std::tuple{DriftFormula::Eq24, false, "eq. (24) as printed"},
+        std::tuple{DriftFormula::Eq23, false, "eq. (23)"}}) {
+    const JacobianCheck c = check_jacobian(formula, corrected);
+    std::printf("%s: J vs finite differences: Frobenius %.2e, spectral radius %.4g vs %.4g, "
+                "dilation %.2e\n", name, c.frobenius, c.radius, c.radius_fd, c.dilation);
+    EXPECT_LT(c.frobenius, kFrobeniusTol) << name;
+    EXPECT_NEAR(c.radius, c.radius_fd, kRadiusTol * c.radius_fd) << name;
+  }
+}
+
+TEST(ImplicitDrift, BandedSolveMatchesDenseLu) {
+  constexpr double kSolveTol = 1e-10;  // relative max difference against Eigen's dense LU
+  const int n = 120;
+  Drift d(barenblatt::initial(n, kT0, kC, kEta, 1.0, 1.0), inputs(DriftFormula::Eq24, true));
+  d.evaluate();
+  std::vector<std::uint8_t> active(size_t(n), 1);
+  active[0] = active[size_t(n - 1)] = active[7] = 0;  // held ions: identity rows and columns
+  ImplicitDrift imp;
+  imp.assemble(d.state(active), d.in);
+  const std::vector<double> J = imp.jacobian_dense();
+  double dt_explicit = 1e30;
+  for (int k = 0; k < n; ++k)
+    dt_explicit = std::min(dt_explicit, d.ions.h[size_t(k)] * d.ions.h[size_t(k)] /
+                                            (6.0 * d.B[size_t(k)] * d.B[size_t(k)]));
+  const double dt = 200.0 * dt_explicit, c = 1.5;  // stiff: dt |J| ~ 100s
+  Eigen::MatrixXd M(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) M(a, b) = (a == b ? c : 0.0) - dt * J[size_t(a * n + b)];
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> rhs(static_cast<size_t>(n));
+  Eigen::VectorXd r(n);
+  for (int k = 0; k < n; ++k) rhs[size_t(k)] = r(k) = u(rng);
+  const Eigen::VectorXd x = M.partialPivLu().solve(r);
+  ASSERT_TRUE(imp.solve(c, dt, rhs));
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(rhs[size_t(k)] - x(k)));
+  std::printf("banded solve, n = %d, half-width %d, dt = %.0f x explicit: max |x - x_dense| / "
+              "max |x| = %.2e\n", n, imp.half_width(), dt / dt_explicit, worst / x.cwiseAbs().maxCoeff());
+  EXPECT_LT(worst / x.cwiseAbs().maxCoeff(), kSolveTol);
+  EXPECT_EQ(rhs[7], r(7) / c);  // a held ion moves by its explicit displacement
+}
+
+namespace {
+
+struct TimeRun {
+  double L1 = 0.0;  // against the exact solution at t1
+  std::vector<double> z, B;
+  long steps = 0;
+  double dt_over_explicit = 0.0;
+  bool sorted = true;
+};
+
+// SBDF2 (the first step backward Euler) with `steps` equal steps from t0 to t1
+TimeRun run_implicit(int n, long steps) {
+  Drift d(barenblatt::initial(n, kT0, kC, kEta, 1.0, 1.0), inputs(DriftFormula::Eq24, true));
+  d.evaluate();
+  const std::vector<std::uint8_t> active(size_t(n), 1);
+  ImplicitDrift imp;
+  const double dt = (kT1 - kT0) / double(steps);
+  double dt_explicit = 1e30;  // h^2 / 2D, D = B^2 / (mu0 gamma rho_i rho_n) = 3 B^2
+  for (int k = 0; k < n; ++k)
+    dt_explicit = std::min(dt_explicit, d.ions.h[size_t(k)] * d.ions.h[size_t(k)] /
+                                            (6.0 * d.B[size_t(k)] * d.B[size_t(k)]));
+  TimeRun r;
+  r.dt_over_explicit = dt / dt_explicit;
+  std::vector<double> f = d.vd, f_prev, dz_prev(size_t(n), 0.0), dz;
+  for (long s = 0; s < steps; ++s) {
+    EXPECT_TRUE(imp.step(d.state(active), d.in, dt, s == 0 ? 0.0 : 1.0, f, f_prev, dz_prev, dz));
+    for (int k = 0; k < n; ++k) d.ions.z[size_t(k)] += dz[size_t(k)];
+    if (!std::is_sorted(d.ions.z.begin(), d.ions.z.end())) r.sorted = false;
+    dz_prev = dz, f_prev = f;
+    d.evaluate();
+    f = d.vd;
+  }
+  r.steps = steps;
+  r.z = d.ions.z, r.B = d.B;
+  std::vector<double> zr, br;
+  for (int k = 0; k <= 4000; ++k) {
+    const double x = -5.0 + 10.0 * k / 4000.0;
+    zr.push_back(x), br.push_back(barenblatt::exact(x, kT1, kC));
+  }
+  r.L1 = adl::error_norms(r.z, r.B, zr, br).L1;
+  return r;
+}
+
+}  // namespace
+
+TEST(ImplicitDrift, BarenblattStableFarBeyondTheExplicitLimitAndSecondOrderInTime) {
+  // N = 100: t = 1 -> 2 in 8 ... 64 equal steps, each tens to hundreds of explicit limits
+  // h^2/2D. The time error, against a 1024-step run of the same N, falls as dt^2, and with
+  // 8 steps the error against the exact solution is within 2x that of the explicit AB2 run of
+  // test_sph_barenblatt (1.064e-3 at N = 100, 0.4 x the limit: the same SPH pieces).
+  constexpr double kMinOrder = 1.7;            // observed order of the time error, 16 -> 32 -> 64
+  constexpr double kExplicitL1 = 1.064e-3;     // test_sph_barenblatt, eq. (24) corrected, N = 100
+  constexpr double kExactL1AtFewSteps = 2.0 * kExplicitL1;
+  const int n = 100;
+  const TimeRun ref = run_implicit(n, 1024);
+  double previous = 0.0;
+  for (long steps : {8L, 16L, 32L, 64L}) {
+    const TimeRun r = run_implicit(n, steps);
+    ASSERT_TRUE(r.sorted) << steps << " steps: the ions passed each other";
+    double time_error = 0.0;
+    for (int k = 0; k < n; ++k) time_error += std::abs(r.B[size_t(k)] - ref.B[size_t(k)]);
+    time_error /= n;
+    const double order = previous > 0.0 ? std::log2(previous / time_error) : 0.0;
+    std::printf("Barenblatt SBDF2, N = %d: %3ld steps (dt = %.0f x explicit): time error %.3e "
+                "(order %.2f), L1 vs exact %.3e (1024 steps: %.3e)\n", n, steps, r.dt_over_explicit,
+                time_error, order, r.L1, ref.L1);
+    if (steps == 8) {
+      EXPECT_LT(r.L1, kExactL1AtFewSteps);
+    }
+    if (steps >= 32) {
+      EXPECT_GT(order, kMinOrder) << steps << " steps";
+    }
+    previous = time_error;
+  }
+}
