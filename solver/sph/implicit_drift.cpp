@@ -238,8 +238,9 @@ void ImplicitDrift::multiply(const std::vector<double>& x, std::vector<double>& 
   }
 }
 
-bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) {
+bool ImplicitDrift::factor(double diagonal, double dt) {
   const long w = w_, n = long(n_);
+  factored_ = false;
   sys_.resize(jac_.size());
   for (size_t i = 0; i < jac_.size(); ++i) sys_[i] = -dt * jac_[i];
   for (long a = 0; a < n; ++a) band_row(sys_, w, a)[a] += diagonal;
@@ -264,6 +265,13 @@ bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) 
       last_work_[size_t(r)] = std::max(last_work_[size_t(r)], ck);
     }
   }
+  factored_ = true;
+  factor_diagonal_ = diagonal, factor_dt_ = dt;
+  return true;
+}
+
+bool ImplicitDrift::solve_factored(std::vector<double>& rhs) const {
+  const long w = w_, n = long(n_);
   for (long r = 1; r < n; ++r) {  // L y = rhs (unit lower)
     const double* sr = band_row(sys_, w, r);
     double acc = rhs[size_t(r)];
@@ -280,22 +288,70 @@ bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) 
   return true;
 }
 
+bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) {
+  return factor(diagonal, dt) && solve_factored(rhs);
+}
+
 bool ImplicitDrift::step(const ImplicitDriftState& s, const DriftInputs& in, double dt,
                          double omega, const std::vector<double>& f,
                          const std::vector<double>& f_prev, const std::vector<double>& dz_prev,
-                         std::vector<double>& dz) {
+                         std::vector<double>& dz, int reuse) {
   const size_t n = s.z->size();
   const double w = omega;
+  const double c = w > 0.0 ? (1.0 + 2.0 * w) / (1.0 + w) : 1.0;
   dz.resize(n);
   for (size_t k = 0; k < n; ++k)
     dz[k] = w > 0.0 ? w * w / (1.0 + w) * dz_prev[k] + dt * ((1.0 + w) * f[k] - w * f_prev[k])
                     : dt * f[k];
-  assemble(s, in);
+  // J of an earlier step (same ions, same order) serves up to `reuse` steps, and its factors
+  // too while c I - dt J is that factorisation's matrix up to a factor: the step then runs
+  // with J~ = kappa J, kappa = c dt_f / (c_f dt), in both of its places (consistent for any J)
+  if (reuse <= 1 || !factored_ || n != n_ || uses_ >= reuse) {
+    assemble(s, in);
+    if (!factor(c, dt)) return false;
+    uses_ = 0;
+  }
+  double kappa = c * factor_dt_ / (factor_diagonal_ * dt);
+  if (kappa < 0.8 || kappa > 1.25) {
+    if (!factor(c, dt)) return false;
+    kappa = 1.0;
+  }
   if (w > 0.0) {
     multiply(dz_prev, jdz_);
-    for (size_t k = 0; k < n; ++k) dz[k] -= w * dt * jdz_[k];
+    for (size_t k = 0; k < n; ++k) dz[k] -= w * dt * kappa * jdz_[k];
   }
-  return solve(w > 0.0 ? (1.0 + 2.0 * w) / (1.0 + w) : 1.0, dt, dz);
+  ++uses_;
+  // (c I - dt kappa J) dz = rhs  <=>  (c_f I - dt_f J) dz = (c_f / c) rhs
+  const double to_factor = factor_diagonal_ / c;
+  for (double& x : dz) x *= to_factor;
+  return solve_factored(dz);
+}
+
+void ImplicitDrift::invalidate() { factored_ = false; }
+
+std::vector<double> ImplicitDrift::saved() const {
+  if (!factored_) return {};
+  std::vector<double> out = {double(n_), double(w_), factor_diagonal_, factor_dt_, double(uses_)};
+  out.insert(out.end(), first_.begin(), first_.end());
+  out.insert(out.end(), last_.begin(), last_.end());
+  out.insert(out.end(), jac_.begin(), jac_.end());
+  return out;
+}
+
+bool ImplicitDrift::restore(const std::vector<double>& in) {
+  factored_ = false;
+  if (in.empty()) return true;
+  if (in.size() < 5) return false;
+  const size_t n = size_t(in[0]);
+  const long w = long(in[1]);
+  if (w < 0 || in.size() != 5 + 2 * n + n * size_t(2 * w + 1)) return false;
+  n_ = n, w_ = int(w);
+  first_.assign(in.begin() + 5, in.begin() + 5 + long(n));
+  last_.assign(in.begin() + 5 + long(n), in.begin() + 5 + 2 * long(n));
+  jac_.assign(in.begin() + 5 + 2 * long(n), in.end());
+  if (!factor(in[2], in[3])) return false;  // the same factors, bit for bit
+  uses_ = int(in[4]);
+  return true;
 }
 
 std::vector<double> ImplicitDrift::jacobian_dense() const {

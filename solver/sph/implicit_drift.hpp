@@ -61,13 +61,22 @@ class ImplicitDrift {
   void multiply(const std::vector<double>& x, std::vector<double>& out) const;
   // Solves (c I - dt J) x = rhs in place (after assemble). Returns false when a pivot
   // vanishes (the step is too long for the linearisation; the caller shortens it).
-  bool solve(double c, double dt, std::vector<double>& rhs);
+  bool solve(double c, double dt, std::vector<double>& rhs);  // factor + solve_factored
+  bool factor(double c, double dt);                          // c I - dt J, banded LU
+  bool solve_factored(std::vector<double>& rhs) const;       // with the last factor()
   // One step as above: omega > 0 SBDF2 with f_prev and dz_prev of the last step, omega = 0
   // backward Euler; f the rate at the state (v of the drifting ions, v_n of the rest); dz gets
-  // the displacement. False: a vanishing pivot (shorten the step).
+  // the displacement. reuse > 1: J (and its factors) kept for up to `reuse` steps; the caller
+  // calls invalidate() when the ions change (number, order, which drift). False: a vanishing
+  // pivot (shorten the step).
   bool step(const ImplicitDriftState& s, const DriftInputs& in, double dt, double omega,
             const std::vector<double>& f, const std::vector<double>& f_prev,
-            const std::vector<double>& dz_prev, std::vector<double>& dz);
+            const std::vector<double>& dz_prev, std::vector<double>& dz, int reuse = 1);
+  void invalidate();  // the next step assembles J afresh
+  // the kept J and its factorisation's c, dt and age, for a bit-identical restart (empty:
+  // none kept); restore() refactors and returns false on a malformed array
+  std::vector<double> saved() const;
+  bool restore(const std::vector<double>& state);
   int half_width() const { return w_; }  // of the last system (diagnostics, tests)
 
   // J (dense, row-major n x n) of the last solve: for tests at small n only
@@ -84,6 +93,9 @@ class ImplicitDrift {
   std::vector<long> first_, last_, last_work_;   // of J's rows (last_work_: after fill)
   int wn_ = 0, wv_ = 0, w_ = 0;
   size_t n_ = 0;
+  bool factored_ = false;                         // sys_ holds the factors of ...
+  double factor_diagonal_ = 1.0, factor_dt_ = 0.0;  // ... factor_diagonal_ I - factor_dt_ J
+  int uses_ = 0;                                  // steps on the current J
 };
 
 }  // namespace adl::sph

@@ -68,6 +68,7 @@ SphConfig SphConfig::from(const Params& p) {
   c.viscosity = {p.real("sph_av_alpha"), p.real("sph_av_beta")};
   c.ion_viscosity = {p.real("sph_ion_av_alpha"), p.real("sph_ion_av_beta")};
   c.neville_points = int(p.integer("sph_neville_points"));
+  c.jacobian_reuse = int(p.integer("sph_jacobian_reuse"));
   c.cloud_edge = p.real("sph_cloud_edge");
   c.boundary_depth = p.real("sph_boundary_depth");
   c.max_steps = p.integer("sph_max_steps");
@@ -560,8 +561,17 @@ void SphSolver::drift_ions_implicit(double dt) {
   st.field_source = &implicit_source_;
   st.field_factor = &implicit_factor_;
   st.position_map = &implicit_position_;
+  // a Jacobian of an earlier step serves while the same ions drift in the same order
+  bool same_ions = implicit_ids_.size() == n;
+  for (size_t k = 0; k < n && same_ions; ++k)
+    same_ions = implicit_ids_[k] == (implicit_active_[k] ? i_.id[k] : -1);
+  if (!same_ions) {
+    implicit_.invalidate();
+    implicit_ids_.resize(n);
+    for (size_t k = 0; k < n; ++k) implicit_ids_[k] = implicit_active_[k] ? i_.id[k] : -1;
+  }
   if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev_ : 0.0, i_.v, i_.v_prev, i_.dz_prev,
-                      implicit_dz_))
+                      implicit_dz_, cfg_.jacobian_reuse))
     throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(time()) +
                       " (dt~ = " + fmt(dt * to_tilde_time_) + "): the step is too long for "
                       "its linearisation");
@@ -817,6 +827,7 @@ void SphSolver::advance_to(double t_tilde) {
           escaped_ = escaped0, entered_envelope_ = envelope0, bared_.resize(bared0);
           escaped_flux_ = escaped_flux0, radiated_ = radiated0, boundary_work_ = work0;
           terms_ = terms0;
+          implicit_.invalidate();
           dt_cap = 0.5 * step_dt_;
           ++rejected_steps_;
         }
@@ -1104,6 +1115,8 @@ SolverState SphSolver::snapshot() const {
   st.arrays.emplace_back("n_id", as_doubles(n_.id));
   st.arrays.emplace_back("i_flag", as_doubles(i_.flag));
   st.arrays.emplace_back("i_id", as_doubles(i_.id));
+  st.arrays.emplace_back("implicit_jacobian", implicit_.saved());  // implicit mode's kept J
+  st.arrays.emplace_back("implicit_ids", std::vector<double>(implicit_ids_.begin(), implicit_ids_.end()));
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
@@ -1188,6 +1201,9 @@ void SphSolver::restore(const SolverState& st) {
   terms_.diffusion = st.scalar("term_diffusion");
   terms_.paper_mode = st.scalar("term_paper_mode") != 0.0;
   implicit_history_ = st.scalar("implicit_history") != 0.0;
+  if (!implicit_.restore(st.array("implicit_jacobian")))
+    throw std::runtime_error("sph snapshot: the array 'implicit_jacobian' is malformed");
+  from_doubles(st.array("implicit_ids"), implicit_ids_);
 }
 
 std::vector<std::string> SphSolver::update_parameters(const Params& p,
@@ -1206,12 +1222,14 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
     else if (name == "sph_av_alpha" || name == "sph_av_beta") cfg_.viscosity = fresh.viscosity;
     else if (name == "sph_ion_av_alpha" || name == "sph_ion_av_beta") cfg_.ion_viscosity = fresh.ion_viscosity;
     else if (name == "sph_max_steps") cfg_.max_steps = fresh.max_steps;
+    else if (name == "sph_jacobian_reuse") cfg_.jacobian_reuse = fresh.jacobian_reuse;
     else if (name == "sph_threads") set_particle_threads(cfg_.threads = fresh.threads);
     else if (name != "energy_equation" && name != "gamma_adiabatic" && find_param(name) &&
              find_param(name)->group == "thermal" && cfg_.energy)
       cfg_.thermal = fresh.thermal, cfg_.thermal.gamma = gamma_now;  // cooling terms at once
     else not_applied.push_back(name);
   }
+  if (!changed.empty()) implicit_.invalidate();  // the drift's Jacobian is of the old values
   // The t~ clock keeps the units of the run's start (to_tilde_time_ is not changed), so a
   // change of gamma_ad or ion_c speeds the diffusion up in physical time, as it should.
   return not_applied;

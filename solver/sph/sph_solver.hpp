@@ -41,6 +41,7 @@ struct SphConfig {
   double courant = 0.6, eta = 2.0, h_tolerance = 1e-6;
   Viscosity viscosity, ion_viscosity;
   int neville_points = 4;
+  int jacobian_reuse = 4;  // implicit mode: steps per drift Jacobian
   double cloud_edge = 4.5, boundary_depth = 4.0;
   long max_steps = 20000000;
   double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first
@@ -210,6 +211,7 @@ class SphSolver final : public Solver {
   std::vector<long> implicit_source_;   // whose field each ion's field follows
   std::vector<double> implicit_factor_;
   std::vector<PositionMap> implicit_position_;  // whose displacements each ion's follows
+  std::vector<long> implicit_ids_;              // ion ids (-1: not drifting) at the last step
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start
