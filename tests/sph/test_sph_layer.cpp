@@ -272,6 +272,29 @@ TEST(SphLayer, ImplicitStepErrorIsSmallAgainstTheSpatialError) {
   EXPECT_LT(e2, e1);
 }
 
+TEST(SphLayer, ImplicitJacobianReuseKeepsTheResult) {
+  // sph_jacobian_reuse: a Jacobian of up to 4 (default) or 16 steps ago, scaled to the step,
+  // keeps SBDF2 consistent; the field must match the fresh-Jacobian run far below the error
+  // against the grid (6e-3 at N = 500, docs/validation.md)
+  constexpr double kReuseBTol = 1e-5;  // B L1_rel, reuse 4 and 16 against reuse 1 (measured 1.3e-7, 8.9e-7)
+  Params p = layer_params(500);
+  std::vector<Profile> runs;
+  for (double reuse : {1.0, 4.0, 16.0}) {
+    p.set("sph_jacobian_reuse", reuse);
+    sph::SphSolver s(p);
+    s.advance_to(0.3);
+    runs.push_back(s.profile());
+  }
+  const double z_inf_tilde = 1.0 + p.real("alpha0");
+  const auto diff = [&](const Profile& r) {
+    return error_norms(r.z, r.B, runs[0].z, runs[0].B, {3.0 * z_inf_tilde, Parity::Symmetric}).L1_rel;
+  };
+  std::printf("N = 500, t~ = 0.3: B with the Jacobian reused 4 / 16 steps against every step: "
+              "L1_rel %.2e / %.2e\n", diff(runs[1]), diff(runs[2]));
+  EXPECT_LT(diff(runs[1]), kReuseBTol);
+  EXPECT_LT(diff(runs[2]), kReuseBTol);
+}
+
 TEST(SphLayer, ImplicitHardCaseFastDiffusion) {
   // alpha0 = 10 and C x 0.01 (the drift 100x faster against the dynamics): the rkl2 mode
   // needs 30+ stages a step there; the implicit step needs one solve. It must finish, keep its
