@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/grid/banded_lu.hpp"
+#include "solver/banded_lu.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"
 

@@ -239,53 +239,23 @@ void ImplicitDrift::multiply(const std::vector<double>& x, std::vector<double>& 
 }
 
 bool ImplicitDrift::factor(double diagonal, double dt) {
-  const long w = w_, n = long(n_);
   factored_ = false;
-  sys_.resize(jac_.size());
-  for (size_t i = 0; i < jac_.size(); ++i) sys_[i] = -dt * jac_[i];
-  for (long a = 0; a < n; ++a) band_row(sys_, w, a)[a] += diagonal;
-  // banded Gaussian elimination without pivoting over each row's extent (I - dt J is close
-  // to I at small dt and diagonally heavy for the diffusion operator; a vanishing pivot
-  // reports failure). Without pivoting the fill stays inside the rows' profiles: row r's
-  // first column is kept, its last grows to the last of the rows eliminated into it.
-  last_work_ = last_;
-  for (long k = 0; k < n; ++k) {
-    const double* sk = band_row(sys_, w, k);
-    const double piv = sk[k];
-    const long ck = last_work_[size_t(k)];
-    double row = 0.0;
-    for (long c = k; c <= ck; ++c) row = std::max(row, std::abs(sk[c]));
-    if (!(std::abs(piv) > 1e-12 * row) || !std::isfinite(piv)) return false;
-    for (long r = k + 1; r <= std::min(n - 1, k + w); ++r) {
-      if (first_[size_t(r)] > k) continue;
-      double* sr = band_row(sys_, w, r);
-      if (sr[k] == 0.0) continue;
-      const double l = sr[k] /= piv;
-      for (long c = k + 1; c <= ck; ++c) sr[c] -= l * sk[c];
-      last_work_[size_t(r)] = std::max(last_work_[size_t(r)], ck);
-    }
+  sys_.resize(n_, w_, w_);
+  for (long a = 0; a < long(n_); ++a) {
+    const double* ja = band_row(jac_, w_, a);
+    for (long c = first_[size_t(a)]; c <= last_[size_t(a)]; ++c)
+      sys_.at(size_t(a), size_t(c)) = -dt * ja[c];
+    sys_.at(size_t(a), size_t(a)) += diagonal;
   }
+  if (!sys_.factor()) return false;
   factored_ = true;
   factor_diagonal_ = diagonal, factor_dt_ = dt;
   return true;
 }
 
 bool ImplicitDrift::solve_factored(std::vector<double>& rhs) const {
-  const long w = w_, n = long(n_);
-  for (long r = 1; r < n; ++r) {  // L y = rhs (unit lower)
-    const double* sr = band_row(sys_, w, r);
-    double acc = rhs[size_t(r)];
-    for (long k = first_[size_t(r)]; k < r; ++k) acc -= sr[k] * rhs[size_t(k)];
-    rhs[size_t(r)] = acc;
-  }
-  for (long r = n; r-- > 0;) {  // U x = y
-    const double* sr = band_row(sys_, w, r);
-    double acc = rhs[size_t(r)];
-    for (long c = r + 1; c <= last_work_[size_t(r)]; ++c) acc -= sr[c] * rhs[size_t(c)];
-    rhs[size_t(r)] = acc / sr[r];
-    if (!std::isfinite(rhs[size_t(r)])) return false;
-  }
-  return true;
+  sys_.solve(rhs);
+  return std::all_of(rhs.begin(), rhs.end(), [](double x) { return std::isfinite(x); });
 }
 
 bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) {

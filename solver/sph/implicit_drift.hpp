@@ -18,12 +18,12 @@
 // the inter-ion scale. Eq. (23) sums B_b itself against the kernel gradient, so there the
 // gradient's motion (d2W/dz2) is kept. tests/sph/test_sph_implicit.cpp measures J against
 // finite differences.
-// J is banded (the ions are sorted; half-width = two kernel supports in ion indices) and is
-// factored by Gaussian elimination over each row's extent, O(N w^2): Eigen has band storage
-// but no band solver.
+// J is banded (the ions are sorted; half-width = two kernel supports in ion indices), so
+// c I - dt J is factored by banded LU (solver/banded_lu.hpp), O(N w^2).
 #include <cstdint>
 #include <vector>
 
+#include "solver/banded_lu.hpp"
 #include "solver/sph/ions.hpp"
 
 namespace adl::sph {
@@ -84,13 +84,14 @@ class ImplicitDrift {
 
  private:
   // band matrices, row a holding columns a - w .. a + w at a (2w + 1) + (c - a + w)
-  std::vector<double> dn_, dv_, jac_, sys_;  // dB/dz, dv_d/dB, J, factored c I - dt J
+  std::vector<double> dn_, dv_, jac_;  // dn/dz, dv_d/dB, J
+  adl::BandedMatrix sys_;              // c I - dt J, factored
   std::vector<double> norm_, mag_, inv_h_;   // per-ion sums of the drift, 1/h
   std::vector<double> jdz_;                  // J dz_prev
   std::vector<double> hfac_;                 // dh_a per unit of (row a of dn_) dz
   std::vector<long> lo_n_, hi_n_, lo_v_, hi_v_;  // neighbour extents of the rows of dn_, dv_
   std::vector<long> clo_n_, chi_n_;              // column extents of dn_'s rows
-  std::vector<long> first_, last_, last_work_;   // of J's rows (last_work_: after fill)
+  std::vector<long> first_, last_;               // column extents of J's rows
   int wn_ = 0, wv_ = 0, w_ = 0;
   size_t n_ = 0;
   bool factored_ = false;                         // sys_ holds the factors of ...

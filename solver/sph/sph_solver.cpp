@@ -772,7 +772,8 @@ double SphSolver::step(double dt_max) {
   if (cfg_.energy) {
     // kinetic work of the boundary's assigned accelerations: m vbar dt (d_n + d_n+1)/2
     // (kick-drift-kick) or m vbar dt d_n (simple), vbar = (v_n + v_n+1)/2
-    const bool kdk = cfg_.timestep == TimestepMode::Rkl2 || cfg_.integrator == Integrator::Kdk;
+    const bool kdk = cfg_.timestep == TimestepMode::Rkl2 ||
+                     cfg_.timestep == TimestepMode::Implicit || cfg_.integrator == Integrator::Kdk;
     for (size_t k = 0; k < n_.size(); ++k) {
       if (is_cloud(n_.flag[k])) continue;
       const size_t id = size_t(n_.id[k]);

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "solver/grid/banded_lu.hpp"
+#include "solver/banded_lu.hpp"
 
 using namespace adl;
 
