@@ -139,6 +139,9 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     double* ra = band_row(dv_, wv, long(a));
     double* rb = band_row(dv_, wv, long(b));
     if (eq24) {  // d(B_b^2 - B_a^2) = 2 B_b dB_b - 2 B_a dB_a, in the rows of a and b
+      const double dB2 = B[b] * B[b] - B[a] * B[a];
+      mag_[a] += Vb * dB2 * g;  // the field sums S of eq. (24), before the norm
+      mag_[b] += Va * dB2 * g;
       ra[b] += Vb * g * 2.0 * B[b];
       ra[a] -= Vb * g * 2.0 * B[a];
       rb[b] += Va * g * 2.0 * B[b];
@@ -192,39 +195,65 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
     first_[size_t(a)] = std::min(first_[size_t(a)], lo_v_[size_t(a)]);
     last_[size_t(a)] = std::max(last_[size_t(a)], hi_v_[size_t(a)]);
   }
-  // eq. (23) sums B_b itself, not a difference, against the kernel gradient g_ab: the
-  // gradient's own change, by the motion (d2W/dz2 (dz_a - dz_b)) and by the adaptive h of both
-  // ions (dg/dh dh), is as large as the field's response and is kept
-  if (!eq24) {
-    for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
-      const double ia = inv_h_[a], ib = inv_h_[b], qa = std::abs(dz) * ia, qb = std::abs(dz) * ib;
-      const double sgn = dz >= 0.0 ? 1.0 : -1.0;
-      const double g2 = 0.5 * kKernelNorm1D * (kernel_d2w(qa) * ia * ia * ia +
-                                               kernel_d2w(qb) * ib * ib * ib);
-      double w_, dwa, dwb;
-      kernel_w_dw(qa, w_, dwa);
-      kernel_w_dw(qb, w_, dwb);
-      // d g_ab / d h_x = -(1/2) sgn (2/3) / h_x^3 (2 dw + q d2w)
-      const double gha = -0.5 * sgn * kKernelNorm1D * ia * ia * ia * (2.0 * dwa + qa * kernel_d2w(qa));
-      const double ghb = -0.5 * sgn * kKernelNorm1D * ib * ib * ib * (2.0 * dwb + qb * kernel_d2w(qb));
-      // row a: dmag_a = V_b B_b dg_ab; row b: dmag_b = -V_a B_a dg_ab; dv_r = -B_r k_r dmag_r
-      // (the h of boundary ions is a copy, held)
-      using Row = std::tuple<size_t, size_t, double>;
-      for (const auto& [r, o, sign] : {Row{a, b, 1.0}, Row{b, a, -1.0}}) {
-        if (!active[r]) continue;
-        const double x = -sign * B[r] / (in.mu0 * in.gamma_ad * rho_i[r] * (*s.rho_n)[r]) *
-                         m[o] / rho_i[o] * B[o];
-        double* jr = band_row(jac_, w, long(r));
-        jr[a] += x * g2;  // d(dz) = dz_a - dz_b
-        if (active[b]) jr[b] -= x * g2;
-        for (const auto& [p, gh] : {std::pair<size_t, double>{a, gha}, {b, ghb}}) {
-          const double* np = band_row(dn_, wn, long(p));
-          const double y = x * gh * hfac_[p];
-          for (long c = clo_n_[p]; c <= chi_n_[p]; ++c) jr[c] += y * np[c];
-        }
+  // The kernel gradients' own change: by the motion, d2W/dz2 (dz_a - dz_b), and by the
+  // adaptive h of both ions, dg/dh dh. Eq. (23) sums B_b itself against g_ab, so this is as
+  // large as the field's response everywhere. In eq. (24) it multiplies the field difference
+  // and enters the gradient-correction norm: small where B^2 is smooth on the scale h, as
+  // large as the kept part where it is not (the envelope edge at N = 16000, C x 0.01).
+  for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
+    const double ia = inv_h_[a], ib = inv_h_[b], qa = std::abs(dz) * ia, qb = std::abs(dz) * ib;
+    const double sgn = dz >= 0.0 ? 1.0 : -1.0;
+    double w_, dwa, dwb;
+    kernel_w_dw(qa, w_, dwa);
+    kernel_w_dw(qb, w_, dwb);
+    const double g = 0.5 * sgn * kKernelNorm1D * (dwa * ia * ia + dwb * ib * ib);
+    const double g2 = 0.5 * kKernelNorm1D * (kernel_d2w(qa) * ia * ia * ia +
+                                             kernel_d2w(qb) * ib * ib * ib);
+    // d g_ab / d h_x = -(1/2) sgn (2/3) / h_x^3 (2 dw + q d2w)
+    const double gha = -0.5 * sgn * kKernelNorm1D * ia * ia * ia * (2.0 * dwa + qa * kernel_d2w(qa));
+    const double ghb = -0.5 * sgn * kKernelNorm1D * ib * ib * ib * (2.0 * dwb + qb * kernel_d2w(qb));
+    const double dB2 = B[b] * B[b] - B[a] * B[a];
+    using Row = std::tuple<size_t, size_t, double>;
+    for (const auto& [r, o, sign] : {Row{a, b, 1.0}, Row{b, a, -1.0}}) {
+      if (!active[r]) continue;
+      const double Vo = m[o] / rho_i[o], k = 1.0 / (in.gamma_ad * (*s.rho_n)[r]);
+      double cg, cz = 0.0;  // dv_r = cg dg_ab + cz (dz_a - dz_b)
+      if (eq24) {
+        // v_r = -k S_r / (2 mu0 rho_i norm_r); row r's pair terms S += V_o dB2 g and
+        // norm -= V_o dz g (the same signs in both rows): dv = -c' (dS - m dnorm), m = S/norm
+        const bool corrected = in.gradient_correction && norm_[r] > 0.0;
+        const double norm = corrected ? norm_[r] : 1.0, mr = corrected ? mag_[r] / norm : 0.0;
+        const double c = k / (2.0 * in.mu0 * rho_i[r] * norm);
+        cg = -c * Vo * (dB2 + mr * dz);
+        cz = -c * Vo * mr * g;
+      } else {
+        // row a: dmag_a = V_b B_b dg_ab; row b: dmag_b = -V_a B_a dg_ab; dv_r = -B_r k dmag_r
+        cg = -sign * B[r] * k / (in.mu0 * rho_i[r]) * Vo * B[o];
       }
-    });
-  }
+      double* jr = band_row(jac_, w, long(r));
+      long& first = first_[r];
+      long& last = last_[r];
+      const auto add = [&](long col, double value) {  // through the position map, as dn
+        const PositionMap pm = map_of(col);
+        for (int i = 0; i < 2; ++i) {
+          const long c = pm.source[i];
+          if (pm.weight[i] == 0.0 || !active[size_t(c)]) continue;
+          jr[c] += value * pm.weight[i];
+          first = std::min(first, c), last = std::max(last, c);
+        }
+      };
+      const double x = cg * g2 + cz;
+      add(long(a), x);  // d(dz) = dz_a - dz_b
+      add(long(b), -x);
+      // (the h of boundary ions is a copy, held)
+      for (const auto& [p, gh] : {std::pair<size_t, double>{a, gha}, {b, ghb}}) {
+        const double* np = band_row(dn_, wn, long(p));
+        const double y = cg * gh * hfac_[p];
+        for (long c = clo_n_[p]; c <= chi_n_[p]; ++c) jr[c] += y * np[c];
+        first = std::min(first, clo_n_[p]), last = std::max(last, chi_n_[p]);
+      }
+    }
+  });
 }
 
 void ImplicitDrift::multiply(const std::vector<double>& x, std::vector<double>& out) const {
@@ -265,7 +294,8 @@ bool ImplicitDrift::solve(double diagonal, double dt, std::vector<double>& rhs) 
 bool ImplicitDrift::step(const ImplicitDriftState& s, const DriftInputs& in, double dt,
                          double omega, const std::vector<double>& f,
                          const std::vector<double>& f_prev, const std::vector<double>& dz_prev,
-                         std::vector<double>& dz, int reuse) {
+                         std::vector<double>& dz, int reuse,
+                         const std::vector<std::uint8_t>* history) {
   const size_t n = s.z->size();
   const double w = omega;
   const double c = w > 0.0 ? (1.0 + 2.0 * w) / (1.0 + w) : 1.0;
@@ -288,7 +318,15 @@ bool ImplicitDrift::step(const ImplicitDriftState& s, const DriftInputs& in, dou
   }
   if (w > 0.0) {
     multiply(dz_prev, jdz_);
-    for (size_t k = 0; k < n; ++k) dz[k] -= w * dt * kappa * jdz_[k];
+    for (size_t k = 0; k < n; ++k) {
+      if (history && !(*history)[k]) {
+        // no rate history: f_prev taken as f - J~ dz_prev (the linearisation backwards),
+        // which leaves the linearised BDF2 row  c dz - w^2/(1+w) dz_prev = dt (f + J~ dz)
+        dz[k] = w * w / (1.0 + w) * dz_prev[k] + dt * f[k];
+      } else {
+        dz[k] -= w * dt * kappa * jdz_[k];
+      }
+    }
   }
   ++uses_;
   // (c I - dt kappa J) dz = rhs  <=>  (c_f I - dt_f J) dz = (c_f / c) rhs

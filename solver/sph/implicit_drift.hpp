@@ -69,9 +69,13 @@ class ImplicitDrift {
   // the displacement. reuse > 1: J (and its factors) kept for up to `reuse` steps; the caller
   // calls invalidate() when the ions change (number, order, which drift). False: a vanishing
   // pivot (shorten the step).
+  // history (optional, per ion): 0 where f_prev is no history of the ion's rate (a
+  // neighbour left or changed its kind since the last step): that row takes the linearised
+  // BDF2 form, f_prev = f - J dz_prev.
   bool step(const ImplicitDriftState& s, const DriftInputs& in, double dt, double omega,
             const std::vector<double>& f, const std::vector<double>& f_prev,
-            const std::vector<double>& dz_prev, std::vector<double>& dz, int reuse = 1);
+            const std::vector<double>& dz_prev, std::vector<double>& dz, int reuse = 1,
+            const std::vector<std::uint8_t>* history = nullptr);
   void invalidate();  // the next step assembles J afresh
   // the kept J and its factorisation's c, dt and age, for a bit-identical restart (empty:
   // none kept); restore() refactors and returns false on a malformed array

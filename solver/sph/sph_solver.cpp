@@ -518,23 +518,65 @@ void SphSolver::drift_ions_rkl2(double dt) {
 
 // implicit mode: the ions' displacement over dt, eq. (26) with the drift implicit about the
 // state of the step's start (implicit_drift.hpp): SBDF2 with the last step's rate (v_prev)
-// and displacement (dz_prev); backward Euler on the first step and the first after another
-// mode.
+// and displacement (dz_prev); backward Euler where that history does not hold (below).
 void SphSolver::drift_ions_implicit(double dt) {
   const size_t n = i_.size();
-  // variable-step BDF2 is zero-stable for dt/dt_prev < 1 + 2^1/2 only: after a step cut short
-  // to an output time the next step is backward Euler (frames every few steps went unstable)
+  implicit_active_.resize(n);
+  for (size_t k = 0; k < n; ++k) implicit_active_[k] = cfg_.drift && is_cloud(i_.flag[k]) ? 1 : 0;
+  // the same ions drifting in the same order as at the last step's start? Per ion: are its
+  // neighbours (within the Jacobian's half-width, boundary ions aside) the same drifting ions
+  // in the same order? Where not, the last step's rate is no history (a neighbour left or
+  // changed its kind: its field jumps), and the row takes the linearised BDF2 form (with
+  // C x 0.01 at N = 16000 the edge ions' drift rang and grew otherwise).
+  long max_id = 0;
+  for (long id : i_.id) max_id = std::max(max_id, id);
+  for (long id : implicit_ids_) max_id = std::max(max_id, id);
+  implicit_prev_index_.assign(size_t(max_id + 1), -1);
+  for (size_t k = 0; k < implicit_ids_.size(); ++k)
+    if (implicit_ids_[k] >= 0) implicit_prev_index_[size_t(implicit_ids_[k])] = long(k);
+  implicit_index_.assign(size_t(max_id + 1), -1);
+  for (size_t k = 0; k < n; ++k)
+    if (i_.id[k] >= 0) implicit_index_[size_t(i_.id[k])] = long(k);
+  bool same_ions = implicit_ids_.size() == n;
+  for (size_t k = 0; k < n && same_ions; ++k)
+    same_ions = implicit_ids_[k] == (implicit_active_[k] ? i_.id[k] : -1);
+  implicit_history_ok_.assign(n, 1);
+  if (!same_ions) {
+    const long reach = std::max(implicit_.half_width(), 8);
+    for (size_t k = 0; k < n; ++k) {
+      if (!implicit_active_[k]) continue;
+      const long pk = implicit_prev_index_[size_t(i_.id[k])];
+      bool ok = pk >= 0;
+      for (long j = -reach; j <= reach && ok; ++j) {
+        // now: the ion j places away drifted j places away then; then: likewise now
+        const long m = long(k) + j;
+        if (m >= 0 && m < long(n) && i_.flag[size_t(m)] != std::uint8_t(Flag::Boundary)) {
+          const long pm = implicit_active_[size_t(m)] ? implicit_prev_index_[size_t(i_.id[size_t(m)])] : -1;
+          ok = pm >= 0 && pm - pk == j;
+        }
+        const long q = pk + j;
+        if (ok && q >= 0 && q < long(implicit_ids_.size()) && implicit_ids_[size_t(q)] >= 0) {
+          const long cq = implicit_index_[size_t(implicit_ids_[size_t(q)])];
+          ok = cq >= 0 && cq - long(k) == j && implicit_active_[size_t(cq)];
+        }
+      }
+      implicit_history_ok_[k] = ok ? 1 : 0;
+    }
+    implicit_.invalidate();  // a Jacobian of an earlier step serves only the same ions
+    implicit_ids_.resize(n);
+    for (size_t k = 0; k < n; ++k) implicit_ids_[k] = implicit_active_[k] ? i_.id[k] : -1;
+  }
+  // Backward Euler instead of SBDF2 on the first step and the first after another mode, and
+  // after a step more than twice the last (variable-step BDF2 is zero-stable for
+  // dt/dt_prev < 1 + 2^1/2 only: frames every few steps cut steps short)
   constexpr double kMaxStepRatio = 2.0;
   const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0 &&
                     dt <= kMaxStepRatio * dt_prev_;
-  implicit_active_.resize(n);
-  for (size_t k = 0; k < n; ++k) implicit_active_[k] = cfg_.drift && is_cloud(i_.flag[k]) ? 1 : 0;
   const DriftInputs din = drift_inputs();
   // the field's response: cloud and envelope ions their own Phi n; boundary ions as
   // extrapolate_boundary_field sets them (envelope: from rho_n alone; constant: the edge
-  // ion's; alpha: the edge ion's x (rho_n / rho_n,edge)^1/2)
-  // ion, and positions at the edge spacing (rebuild_boundary_ions): z_lo-j = z_lo - j
-  // (z_lo+1 - z_lo), z_hi+j = z_hi + j (z_hi - z_hi-1)
+  // ion's; alpha: the edge ion's x (rho_n / rho_n,edge)^1/2), and their positions at the edge
+  // spacing (rebuild_boundary_ions): z_lo-j = z_lo - j (z_lo+1 - z_lo), z_hi+j likewise
   implicit_source_.resize(n);
   implicit_factor_.resize(n);
   implicit_position_.resize(n);
@@ -561,17 +603,8 @@ void SphSolver::drift_ions_implicit(double dt) {
   st.field_source = &implicit_source_;
   st.field_factor = &implicit_factor_;
   st.position_map = &implicit_position_;
-  // a Jacobian of an earlier step serves while the same ions drift in the same order
-  bool same_ions = implicit_ids_.size() == n;
-  for (size_t k = 0; k < n && same_ions; ++k)
-    same_ions = implicit_ids_[k] == (implicit_active_[k] ? i_.id[k] : -1);
-  if (!same_ions) {
-    implicit_.invalidate();
-    implicit_ids_.resize(n);
-    for (size_t k = 0; k < n; ++k) implicit_ids_[k] = implicit_active_[k] ? i_.id[k] : -1;
-  }
   if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev_ : 0.0, i_.v, i_.v_prev, i_.dz_prev,
-                      implicit_dz_, cfg_.jacobian_reuse))
+                      implicit_dz_, cfg_.jacobian_reuse, &implicit_history_ok_))
     throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(time()) +
                       " (dt~ = " + fmt(dt * to_tilde_time_) + "): the step is too long for "
                       "its linearisation");
@@ -846,7 +879,7 @@ void SphSolver::advance_to(double t_tilde) {
           fmt(oscillation_.relative_change()) + " of B); " +
           (max_diffusion_ratio_ > 1.0
                ? "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
-                     " x its explicit limit h^2/2D: use sph_timestep=diffusion or rkl2"
+                     " x its explicit limit h^2/2D: use sph_timestep=implicit, rkl2 or diffusion"
                : "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
                      fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower "
                      "sph_courant"));
@@ -864,7 +897,7 @@ void SphSolver::advance_to(double t_tilde) {
           (max_diffusion_ratio_ > 1.0
                ? " (tilde); the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
                      " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
-                     "sph_timestep=diffusion or rkl2"
+                     "sph_timestep=implicit, rkl2 or diffusion"
                : " (tilde): the layer is collapsing (see docs/sph.md)"));
   }
 }

@@ -212,6 +212,9 @@ class SphSolver final : public Solver {
   std::vector<double> implicit_factor_;
   std::vector<PositionMap> implicit_position_;  // whose displacements each ion's follows
   std::vector<long> implicit_ids_;              // ion ids (-1: not drifting) at the last step
+  std::vector<long> implicit_prev_index_;       // ion id -> its index at the last step (-1)
+  std::vector<long> implicit_index_;            // ion id -> its index now (-1)
+  std::vector<std::uint8_t> implicit_history_ok_;  // per ion: the last step's rate is history
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
   double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start

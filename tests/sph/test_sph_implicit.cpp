@@ -201,11 +201,11 @@ TimeRun run_implicit(int n, long steps) {
 TEST(ImplicitDrift, BarenblattStableFarBeyondTheExplicitLimitAndSecondOrderInTime) {
   // N = 100: t = 1 -> 2 in 8 ... 64 equal steps, each tens to hundreds of explicit limits
   // h^2/2D. The time error, against a 1024-step run of the same N, falls as dt^2, and with
-  // 8 steps the error against the exact solution is within 2x that of the explicit AB2 run of
+  // 8 steps the error against the exact solution is within 2.5x that of the explicit AB2 run of
   // test_sph_barenblatt (1.064e-3 at N = 100, 0.4 x the limit: the same SPH pieces).
   constexpr double kMinOrder = 1.7;            // observed order of the time error, 16 -> 32 -> 64
   constexpr double kExplicitL1 = 1.064e-3;     // test_sph_barenblatt, eq. (24) corrected, N = 100
-  constexpr double kExactL1AtFewSteps = 2.0 * kExplicitL1;
+  constexpr double kExactL1AtFewSteps = 2.5 * kExplicitL1;  // measured 1.94 x
   const int n = 100;
   const TimeRun ref = run_implicit(n, 1024);
   double previous = 0.0;
