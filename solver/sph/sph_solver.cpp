@@ -887,18 +887,35 @@ void SphSolver::advance_to(double t_tilde) {
     std::string name;
     const double dt_now = allowed_step(&name);
     if (dt_first_ <= 0.0) dt_first_ = dt_now;
-    if (dt_now < cfg_.min_dt_ratio * dt_first_)
+    if (dt_now < cfg_.min_dt_ratio * dt_first_) {
+      const double rho_c = central_density() * cfg_.code.density / cfg_.tilde.density;
+      std::string cause;
+      if (max_diffusion_ratio_ > 1.0) {
+        cause = "; the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
+                " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
+                "sph_timestep=implicit, rkl2 or diffusion";
+      } else if (std::abs(rho_c / rho_c_first_ - 1.0) > 0.01) {
+        cause = ": the layer is collapsing (see docs/sph.md)";
+      } else {  // not the layer: name the particle that sets the step
+        size_t fastest = 0;
+        double rate = -1.0;
+        for (size_t k = 0; k < i_.size(); ++k)
+          if (is_cloud(i_.flag[k]) && std::abs(i_.v[k]) / i_.h[k] > rate)
+            rate = std::abs(i_.v[k]) / i_.h[k], fastest = k;
+        const double to_z = cfg_.code.length / cfg_.tilde.length;
+        cause = " (unchanged): not a collapse; the fastest ion, " +
+                std::to_string(i_.id[fastest]) + " at z~ = " + fmt(i_.z[fastest] * to_z) +
+                ", drifts at " + fmt(std::abs(i_.v[fastest]) / cfg_.sound_speed) +
+                " a (the neutrals end at z~ = +-" +
+                fmt(std::max(std::abs(n_.z.front()), std::abs(n_.z.back())) * to_z) + ")";
+      }
       throw std::runtime_error(
           "sph: the time step fell to " + fmt(dt_now * to_tilde_time_) + " t~, " +
           fmt(dt_now / dt_first_) + " of the first step (sph_min_dt_ratio = " +
           fmt(cfg_.min_dt_ratio) + "), limited by " + name + ", at t~ = " + fmt(time()) +
           " after " + std::to_string(steps_) + " steps; central density " + fmt(rho_c_first_) +
-          " -> " + fmt(central_density() * cfg_.code.density / cfg_.tilde.density) +
-          (max_diffusion_ratio_ > 1.0
-               ? " (tilde); the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
-                     " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
-                     "sph_timestep=implicit, rkl2 or diffusion"
-               : " (tilde): the layer is collapsing (see docs/sph.md)"));
+          " -> " + fmt(rho_c) + " (tilde)" + cause);
+    }
   }
 }
 
