@@ -49,7 +49,7 @@ std::vector<ParamSpec> sph_param_specs() {
        "alpha of the ion artificial viscosity Pi_ab in eqs. (23)-(24)", "sph"},
       {"sph_ion_av_beta", "1", K::Real, 2.0, 0.0, 20.0,
        "beta of the ion artificial viscosity Pi_ab in eqs. (23)-(24)", "sph"},
-      {"sph_jacobian_reuse", "1", K::Integer, 4, 1, 64,
+      {"sph_jacobian_reuse", "1", K::Integer, 8, 1, 64,
        "implicit mode: steps one drift Jacobian (and its banded factors) serves while the ions "
        "keep their order; 1 = a fresh Jacobian every step", "sph"},
       {"sph_neville_points", "1", K::Integer, 4, 1, 16,

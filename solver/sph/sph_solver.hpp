@@ -41,7 +41,7 @@ struct SphConfig {
   double courant = 0.6, eta = 2.0, h_tolerance = 1e-6;
   Viscosity viscosity, ion_viscosity;
   int neville_points = 4;
-  int jacobian_reuse = 4;  // implicit mode: steps per drift Jacobian
+  int jacobian_reuse = 8;  // implicit mode: steps per drift Jacobian
   double cloud_edge = 4.5, boundary_depth = 4.0;
   long max_steps = 20000000;
   double min_dt_ratio = 1e-2;           // stop when the step falls below this share of the first

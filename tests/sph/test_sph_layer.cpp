@@ -259,14 +259,14 @@ TEST(SphLayer, ImplicitStepErrorIsSmallAgainstTheSpatialError) {
 }
 
 TEST(SphLayer, ImplicitJacobianReuseKeepsTheResult) {
-  // sph_jacobian_reuse: a Jacobian of up to 4 (default) or 16 steps ago, scaled to the step,
+  // sph_jacobian_reuse: a Jacobian of up to 8 (default) or 16 steps ago, scaled to the step,
   // keeps SBDF2 consistent; the field must match the fresh-Jacobian run far below the error
   // against the grid (6e-3 at N = 500, docs/validation.md)
-  constexpr double kReuseBTol = 1e-5;  // B L1_rel, reuse 4 and 16 against reuse 1 (measured 1.3e-7, 8.9e-7)
+  constexpr double kReuseBTol = 1e-5;  // B L1_rel, reuse 8 and 16 against reuse 1 (measured 1.4e-6, 1.8e-6)
   const Params p = layer_params(500);
-  const std::vector<Profile> runs = runs_over(p, "sph_jacobian_reuse", {1.0, 4.0, 16.0}, 0.3);
+  const std::vector<Profile> runs = runs_over(p, "sph_jacobian_reuse", {1.0, 8.0, 16.0}, 0.3);
   const auto diff = [&](const Profile& r) { return b_difference(r, runs[0], p); };
-  std::printf("N = 500, t~ = 0.3: B with the Jacobian reused 4 / 16 steps against every step: "
+  std::printf("N = 500, t~ = 0.3: B with the Jacobian reused 8 / 16 steps against every step: "
               "L1_rel %.2e / %.2e\n", diff(runs[1]), diff(runs[2]));
   EXPECT_LT(diff(runs[1]), kReuseBTol);
   EXPECT_LT(diff(runs[2]), kReuseBTol);
