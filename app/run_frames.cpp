@@ -60,7 +60,10 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
   f.title = "adlayer sph    t̃ = " + short_number(now.t_tilde) + "   (" +
             short_number(now.t_tilde * u.time / si::yr) + " yr)   N = " +
             std::to_string(params.integer("sph_particles"));
-  f.panels = profile_panels(curves, units, params.real("alpha0"));
+  ProfilePanels panel_options;  // "out of cloud" beyond the run's own cloud edge
+  panel_options.cloud_edge_zinf = params.real("sph_cloud_edge");
+  panel_options.z_max_zinf = panel_options.cloud_edge_zinf + 1.5;  // 6 z_inf by default
+  f.panels = profile_panels(curves, units, params.real("alpha0"), panel_options);
   if (auto p = temperature_panel(now, "sph ions", units, f.panels)) f.panels.push_back(*p);
   const double z_scale = units.z(1.0);
   const double z_inf = 1.0 + params.real("alpha0");
