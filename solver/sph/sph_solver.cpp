@@ -1082,22 +1082,10 @@ ParticleTable make_table(size_t n) {
 
 ParticleTable SphSolver::neutral_table() const {
   const CodeUnits& c = cfg_.code;
-  const TildeUnits& u = cfg_.tilde;
-  ParticleTable t = make_table(n_.size());
   std::vector<double> B;
   interpolate_from_nearest(n_.z, i_.z, i_.B, cfg_.neville_points, B);
-  for (size_t k = 0; k < n_.size(); ++k) {
-    t.z[k] = n_.z[k] * c.length / u.length;
-    t.rho[k] = n_.rho[k] * c.density / u.density;
-    t.B[k] = B[k] * c.B / u.B;
-    t.vd[k] = n_.vd[k] * c.velocity / u.vd;
-    t.v[k] = n_.v[k] * c.velocity / u.velocity;
-    t.mass[k] = n_.mass[k] / cfg_.sigma_inf;
-    t.h[k] = n_.h[k] * c.length / u.length;
-    t.rho_i[k] = n_.rho_i[k] * c.density;
-    t.flag[k] = int(n_.flag[k]);
-    t.id[k] = n_.id[k];
-  }
+  ParticleTable t =
+      table_in_tilde_units({n_.z, n_.rho, B, n_.vd, n_.v, n_.mass, n_.h, n_.rho_i, n_.flag, n_.id});
   if (cfg_.energy) {
     std::vector<double> T(n_.size()), u(n_.size());
     for (size_t k = 0; k < n_.size(); ++k)
@@ -1109,20 +1097,28 @@ ParticleTable SphSolver::neutral_table() const {
 }
 
 ParticleTable SphSolver::ion_table() const {
+  return table_in_tilde_units(
+      {i_.z, i_.rho_n, i_.B, i_.vd, i_.v, i_.mass, i_.h, i_.rho_i, i_.flag, i_.id});
+}
+
+// one species' columns (code units) as a table: z, rho, B, v_d, v, h tilde; mass / sigma_inf;
+// rho_i SI
+ParticleTable SphSolver::table_in_tilde_units(const TableColumns& in) const {
   const CodeUnits& c = cfg_.code;
   const TildeUnits& u = cfg_.tilde;
-  ParticleTable t = make_table(i_.size());
-  for (size_t k = 0; k < i_.size(); ++k) {
-    t.z[k] = i_.z[k] * c.length / u.length;
-    t.rho[k] = i_.rho_n[k] * c.density / u.density;
-    t.B[k] = i_.B[k] * c.B / u.B;
-    t.vd[k] = i_.vd[k] * c.velocity / u.vd;
-    t.v[k] = i_.v[k] * c.velocity / u.velocity;
-    t.mass[k] = i_.mass[k] / cfg_.sigma_inf;
-    t.h[k] = i_.h[k] * c.length / u.length;
-    t.rho_i[k] = i_.rho_i[k] * c.density;
-    t.flag[k] = int(i_.flag[k]);
-    t.id[k] = i_.id[k];
+  const size_t n = in.z.size();
+  ParticleTable t = make_table(n);
+  for (size_t k = 0; k < n; ++k) {
+    t.z[k] = in.z[k] * c.length / u.length;
+    t.rho[k] = in.rho[k] * c.density / u.density;
+    t.B[k] = in.B[k] * c.B / u.B;
+    t.vd[k] = in.vd[k] * c.velocity / u.vd;
+    t.v[k] = in.v[k] * c.velocity / u.velocity;
+    t.mass[k] = in.mass[k] / cfg_.sigma_inf;
+    t.h[k] = in.h[k] * c.length / u.length;
+    t.rho_i[k] = in.rho_i[k] * c.density;
+    t.flag[k] = int(in.flag[k]);
+    t.id[k] = in.id[k];
   }
   return t;
 }

@@ -153,6 +153,13 @@ class SphSolver final : public Solver {
   void compute_neutral_density();
   void compute_ion_state();
   DriftInputs drift_inputs() const;  // eq. (24)/(23) settings of the drift
+  // one species' columns in code units, for neutral_table() and ion_table()
+  struct TableColumns {
+    const std::vector<double>&z, &rho, &B, &vd, &v, &mass, &h, &rho_i;
+    const std::vector<std::uint8_t>& flag;
+    const std::vector<long>& id;
+  };
+  ParticleTable table_in_tilde_units(const TableColumns& columns) const;
   void compute_neutral_forces();
   void compute_timestep_terms();
   void sort_species();
