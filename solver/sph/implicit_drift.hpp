@@ -8,16 +8,15 @@
 // rest f - J z extrapolated, omega = dt / dt_prev:
 //   ((1+2w)/(1+w) I - dt J) dz = w^2/(1+w) dz_prev + dt [(1+w) f - w f_prev] - w dt J dz_prev,
 // and linearised backward Euler (I - dt J) dz = dt f where there is no previous step. Both
-// are consistent for any J; J need only hold the stiff part for stability, and holds the chain
-// z -> n -> B -> v_d at fixed prefactors:
+// are consistent for any J; J has to hold the stiff part for stability. It is the drift's
+// Jacobian with the volumes V_b = m_b/rho_i,b, rho_i and rho_n held:
 //   dn_a = (1/Omega_a) sum_b dW(z_a - z_b, h_a)/dz_a (dz_a - dz_b),  Omega_a = 1 + h_a/n_a dn_a/dh
-//   (n_a h_a = eta held: the grad-h factor), dB_a = Phi_a dn_a, and dv_d from dB with
-//   V_b = m_b/rho_i,b, rho_i, rho_n, the gradient-correction norm and the kernel gradients held.
-// What is left out (dV_b, dnorm, d rho_n/dz, and in eq. 24 the moving kernel gradients)
-// multiplies the smooth field difference across a kernel: h/L smaller than the kept part at
-// the inter-ion scale. Eq. (23) sums B_b itself against the kernel gradient, so there the
-// gradient's motion (d2W/dz2) is kept. tests/sph/test_sph_implicit.cpp measures J against
-// finite differences.
+//   (n_a h_a = eta held: the grad-h factor), dB_a = Phi_a dn_a; dv_d from dB, from the kernel
+//   gradients' own change (their motion, d2W/dz2 (dz_a - dz_b), and their h through dn) and
+//   through the gradient-correction norm.
+// Exact to round-off against finite differences of the SPH drift with the masses held
+// (tests/sph/test_sph_implicit.cpp). What is left out (dV_b through eq. 22, d rho_n/dz)
+// varies on the layer's scale inside the cloud, not at the neutral edge.
 // J is banded (the ions are sorted; half-width = two kernel supports in ion indices), so
 // c I - dt J is factored by banded LU (solver/banded_lu.hpp), O(N w^2).
 #include <cstdint>

@@ -101,22 +101,25 @@ JacobianCheck check_jacobian(DriftFormula formula, bool corrected) {
 
 }  // namespace
 
-TEST(ImplicitDrift, JacobianHoldsTheStiffPartOfTheDrift) {
-  // The SBDF2 step is consistent for any J but stable only if J holds the stiff part: the
-  // short-wavelength response that dominates the Jacobian's norm and sets its spectral radius.
-  // For a smooth displacement (a dilation) the left-out terms (dV, dnorm, the moving kernel
-  // gradients) are of the order of the kept ones: reported, not required.
-  constexpr double kFrobeniusTol = 0.1;  // ||J - J_fd||_F / ||J_fd||_F
-  constexpr double kRadiusTol = 0.1;     // relative difference of the spectral radii
+TEST(ImplicitDrift, JacobianIsTheDriftsDerivativeWithTheMassesHeld) {
+  // The SBDF2 step is consistent for any J but stable only if J holds the stiff part. J is
+  // the full derivative of the SPH drift (frozen field with adaptive h, kernel gradients,
+  // gradient-correction norm) with the masses held: it must match the central-difference
+  // Jacobian to the differences' own error (measured 3.4e-9), for every displacement,
+  // a smooth dilation included.
+  constexpr double kFrobeniusTol = 1e-6;  // ||J - J_fd||_F / ||J_fd||_F, interior rows
+  constexpr double kRadiusTol = 1e-6;     // relative difference of the spectral radii
+  constexpr double kDilationTol = 1e-5;   // relative L2 of (J - J_fd) z
   for (const auto& [formula, corrected, name] :
        {std::tuple{DriftFormula::Eq24, true, "eq. (24) corrected"},
         std::tuple{DriftFormula::Eq24, false, "eq. (24) as printed"},
         std::tuple{DriftFormula::Eq23, false, "eq. (23)"}}) {
     const JacobianCheck c = check_jacobian(formula, corrected);
-    std::printf("%s: J vs finite differences: Frobenius %.2e, spectral radius %.4g vs %.4g, "
+    std::printf("%s: J vs finite differences: Frobenius %.2e, spectral radius %.6g vs %.6g, "
                 "dilation %.2e\n", name, c.frobenius, c.radius, c.radius_fd, c.dilation);
     EXPECT_LT(c.frobenius, kFrobeniusTol) << name;
     EXPECT_NEAR(c.radius, c.radius_fd, kRadiusTol * c.radius_fd) << name;
+    EXPECT_LT(c.dilation, kDilationTol) << name;
   }
 }
 
