@@ -249,13 +249,28 @@ void SphSolver::rebuild_boundary_ions() {
   i_.padded(nb, nb, padded_);
   std::swap(i_, padded_);
   const size_t lo = nb, hi = i_.size() - nb - 1;  // outermost cloud ions
-  const double d_lo = i_.z[lo + 1] - i_.z[lo], d_hi = i_.z[hi] - i_.z[hi - 1];
   for (size_t j = 1; j <= nb; ++j) {
-    i_.z[lo - j] = i_.z[lo] - double(j) * d_lo;
-    i_.z[hi + j] = i_.z[hi] + double(j) * d_hi;
-    i_.h[lo - j] = i_.h[lo];
-    i_.h[hi + j] = i_.h[hi];
+    for (size_t k : {lo - j, hi + j}) {
+      const BoundaryRule r = boundary_rule(k);
+      i_.z[k] = i_.z[r.edge] + r.j * (i_.z[r.edge] - i_.z[r.inner]);
+      i_.h[k] = i_.h[r.edge];
+    }
   }
+}
+
+SphSolver::BoundaryRule SphSolver::boundary_rule(size_t k) const {
+  const size_t nb = boundary_ions_per_side_, lo = nb, hi = i_.size() - nb - 1;
+  BoundaryRule r;
+  r.edge = k < lo ? lo : hi;
+  r.inner = k < lo ? lo + 1 : hi - 1;
+  r.j = k < lo ? double(lo - k) : double(k - hi);
+  r.envelope = cfg_.boundary_field == SphConfig::BoundaryField::Envelope;
+  const double rho_edge = i_.rho_n[r.edge];
+  r.field_scale = r.envelope ? 0.0
+                  : cfg_.boundary_field == SphConfig::BoundaryField::Alpha && rho_edge > 0.0
+                      ? std::sqrt(i_.rho_n[k] / rho_edge)  // B_g = B_e (rho_g/rho_e)^1/2
+                      : 1.0;
+  return r;
 }
 
 void SphSolver::extrapolate_boundary_field() {
@@ -267,17 +282,12 @@ void SphSolver::extrapolate_boundary_field() {
   // away, measured in docs/sph.md.)
   const size_t nb = boundary_ions_per_side_;
   const size_t lo = nb, hi = i_.size() - nb - 1;
-  const auto mode = cfg_.boundary_field;
   const double envelope_b = std::sqrt(2.0 * cfg_.alpha0 * kMu0) * cfg_.sound_speed;
   for (size_t j = 1; j <= nb; ++j) {
-    for (const auto& [edge, k] : {std::pair<size_t, size_t>{lo, lo - j}, {hi, hi + j}}) {
-      const double rho_edge = i_.rho_n[edge];
-      if (mode == SphConfig::BoundaryField::Envelope)  // eqs. (20)-(21): B^2/2mu0 = alpha0 p
-        i_.B[k] = envelope_b * std::sqrt(i_.rho_n[k]);
-      else if (mode == SphConfig::BoundaryField::Alpha && rho_edge > 0.0)
-        i_.B[k] = i_.B[edge] * std::sqrt(i_.rho_n[k] / rho_edge);  // B_g = B_e (rho_g/rho_e)^1/2
-      else
-        i_.B[k] = i_.B[edge];
+    for (size_t k : {lo - j, hi + j}) {
+      const BoundaryRule r = boundary_rule(k);
+      i_.B[k] = r.envelope ? envelope_b * std::sqrt(i_.rho_n[k])  // eqs. (20)-(21): B^2/2mu0 = alpha0 p
+                           : i_.B[r.edge] * r.field_scale;
     }
   }
 }
@@ -573,30 +583,21 @@ void SphSolver::drift_ions_implicit(double dt) {
   const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0 &&
                     dt <= kMaxStepRatio * dt_prev_;
   const DriftInputs din = drift_inputs();
-  // the field's response: cloud and envelope ions their own Phi n; boundary ions as
-  // extrapolate_boundary_field sets them (envelope: from rho_n alone; constant: the edge
-  // ion's; alpha: the edge ion's x (rho_n / rho_n,edge)^1/2), and their positions at the edge
-  // spacing (rebuild_boundary_ions): z_lo-j = z_lo - j (z_lo+1 - z_lo), z_hi+j likewise
+  // the field's response: cloud and envelope ions their own Phi n; boundary ions as they are
+  // built (boundary_rule): positions z_edge + j (z_edge - z_inner), field the edge ion's
+  // times field_scale (envelope mode: from rho_n alone, no response)
   implicit_source_.resize(n);
   implicit_factor_.resize(n);
   implicit_position_.resize(n);
-  const size_t nb = boundary_ions_per_side_, lo = nb, hi = n - nb - 1;
   for (size_t k = 0; k < n; ++k) {
     implicit_source_[k] = long(k);
     implicit_factor_[k] = i_.flux[k];
     implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
     if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
-    const size_t edge = k < lo ? lo : hi;
-    const double j = k < lo ? double(lo - k) : double(k - hi);
-    implicit_position_[k] = {{long(edge), long(k < lo ? lo + 1 : hi - 1)}, {1.0 + j, -j}};
-    implicit_source_[k] = long(edge);
-    switch (cfg_.boundary_field) {
-      case SphConfig::BoundaryField::Envelope: implicit_factor_[k] = 0.0; break;
-      case SphConfig::BoundaryField::Alpha:
-        implicit_factor_[k] = i_.flux[edge] * std::sqrt(i_.rho_n[k] / i_.rho_n[edge]);
-        break;
-      default: implicit_factor_[k] = i_.flux[edge];
-    }
+    const BoundaryRule r = boundary_rule(k);
+    implicit_position_[k] = {{long(r.edge), long(r.inner)}, {1.0 + r.j, -r.j}};
+    implicit_source_[k] = long(r.edge);
+    implicit_factor_[k] = i_.flux[r.edge] * r.field_scale;
   }
   ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
                         &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};

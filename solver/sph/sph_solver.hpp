@@ -165,6 +165,16 @@ class SphSolver final : public Solver {
   void sort_species();
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
+  // How boundary ion k is built, for rebuild_boundary_ions, extrapolate_boundary_field and
+  // the implicit drift's Jacobian alike: z_k = z_edge + j (z_edge - z_inner) and
+  // B_k = field_scale B_edge (envelope mode: B_k from rho_n at z_k alone, field_scale 0)
+  struct BoundaryRule {
+    size_t edge = 0, inner = 0;
+    double j = 0.0;
+    bool envelope = false;
+    double field_scale = 0.0;
+  };
+  BoundaryRule boundary_rule(size_t k) const;
   void check_finite() const;
   // energy equation: u over dt (adiabatic rate of the step's start, cooling implicit), boundary u
   void advance_internal_energy(double dt);
