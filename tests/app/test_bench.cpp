@@ -40,6 +40,20 @@ int count_rows(const std::string& md, const std::string& first_cell_pattern) {
   return n;
 }
 
+// Runs `adlayer ARGS --markdown FILE` in a fresh folder: the exit code, the output and the
+// markdown written.
+struct MarkdownRun {
+  int code = 0;
+  std::string output, markdown;
+};
+MarkdownRun run_to_markdown(const char* tag, const std::string& args) {
+  const fs::path dir = unique_temp_dir(tag);
+  fs::create_directories(dir);
+  const fs::path md = dir / "table.md";
+  const auto r = run_adlayer(args + " --markdown " + md.string());
+  return {r.code, r.output, read_file(md)};
+}
+
 TEST(BenchCommand, SphTinyRunWritesTableAndFigure) {
   const fs::path dir = unique_temp_dir("bench");
   fs::create_directories(dir);
@@ -88,37 +102,30 @@ TEST(BenchCommand, BadSolverAndNumbersExitNonZero) {
 
 TEST(BenchCommand, StoppedRunIsARowNotACrash) {
   // a step budget far too small for the run: the solver refuses or stops with its message
-  const fs::path dir = unique_temp_dir("bench_stop");
-  fs::create_directories(dir);
-  const fs::path md = dir / "bench.md";
-  const auto r = run_adlayer("bench --solver sph --N 100 --methods diffusion --t 0.3 --repeats 1 "
-                             "--set sph_max_steps=2 --markdown " + md.string());
+  const MarkdownRun r = run_to_markdown(
+      "bench_stop", "bench --solver sph --N 100 --methods diffusion --t 0.3 --repeats 1 "
+                    "--set sph_max_steps=2");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string text = read_file(md);
+  const std::string& text = r.markdown;
   EXPECT_NE(text.find("sph_max_steps"), std::string::npos) << text;
   EXPECT_TRUE(text.find("| stopped: ") != std::string::npos ||
               text.find("| refused: ") != std::string::npos) << text;
 }
 
 TEST(BenchCommand, GridSweepAgainstItsFinestRun) {
-  const fs::path dir = unique_temp_dir("bench_grid");
-  fs::create_directories(dir);
-  const fs::path md = dir / "grid.md";
-  const auto r = run_adlayer("bench --solver fd --N 100,200 --t 0.05 --repeats 1 --markdown " + md.string());
+  const MarkdownRun r =
+      run_to_markdown("bench_grid", "bench --solver fd --N 100,200 --t 0.05 --repeats 1");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string text = read_file(md);
+  const std::string& text = r.markdown;
   EXPECT_EQ(count_rows(text, "fd"), 2) << text;
   EXPECT_NE(text.find("| reference |"), std::string::npos) << text;
 }
 
 TEST(StabilityCommand, QuickReducedMatrixGivesRows) {
-  const fs::path dir = unique_temp_dir("stability");
-  fs::create_directories(dir);
-  const fs::path md = dir / "stability.md";
-  const auto r = run_adlayer("stability --quick --alpha0 1 --N 100 --C 1 --eps 0,1 "
-                             "--markdown " + md.string());
+  const MarkdownRun r =
+      run_to_markdown("stability", "stability --quick --alpha0 1 --N 100 --C 1 --eps 0,1");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string text = read_file(md);
+  const std::string& text = r.markdown;
   EXPECT_NE(text.find("adlayer stability --quick"), std::string::npos) << text;
   EXPECT_EQ(count_rows(text, "[0-9]+"), 2) << text;
   // every row has one of the stated outcomes

@@ -45,6 +45,18 @@ std::vector<Profile> runs_over(Params p, const char* name, const std::vector<dou
   return out;
 }
 
+// the message of the run's stop before t~ (empty, and a failure, if it does not stop)
+std::string stop_message(const Params& p, double t_tilde) {
+  sph::SphSolver s(p);
+  try {
+    s.advance_to(t_tilde);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a stop before t~ = " << t_tilde;
+  return {};
+}
+
 // L1_rel of B over |z| <= 3 z_inf between two SPH profiles
 double b_difference(const Profile& a, const Profile& ref, const Params& p) {
   const double z_inf_tilde = 1.0 + p.real("alpha0");
@@ -322,15 +334,9 @@ TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
   EXPECT_GT(dd.dt / dp.dt, 20.0);  // physics.md: 4.9e6 vs 3.1e4 steps at N = 1000
   // a run that would exceed sph_max_steps stops at once with the cause
   p.set("sph_max_steps", 1000.0);
-  sph::SphSolver capped(p);
-  try {
-    capped.advance_to(1.0);
-    FAIL() << "expected a stop";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("sph_max_steps"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("ion Alfven"), std::string::npos) << msg;
-  }
+  const std::string msg = stop_message(p, 1.0);
+  EXPECT_NE(msg.find("sph_max_steps"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ion Alfven"), std::string::npos) << msg;
 }
 
 // Hard cases: the run finishes, or stops with a message that names the cause.
@@ -367,14 +373,9 @@ TEST(SphLayer, HardCaseWeakFieldRunsStably) {
   std::printf("alpha0 = 0.1, N = 1000: t~ = 0.3 in %ld steps, rho_c~ = %.4f\n", d.steps,
               d.get("rho_c"));
   EXPECT_TRUE(std::isfinite(d.get("rho_c")));
-  p.set("sph_courant", 0.8);
-  sph::SphSolver ringing(p);
-  try {
-    ringing.advance_to(0.3);
-    FAIL() << "expected the leapfrog instability at C = 0.8 to be detected";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("lower sph_courant"), std::string::npos) << e.what();
-  }
+  p.set("sph_courant", 0.8);  // the leapfrog instability at C = 0.8 must be detected
+  const std::string msg = stop_message(p, 0.3);
+  EXPECT_NE(msg.find("lower sph_courant"), std::string::npos) << msg;
 }
 
 TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
