@@ -33,14 +33,7 @@ SmoothingIteration density_and_smoothing_length(const std::vector<double>& z,
       const auto add = [&](size_t b) {
         const double q = std::abs(z[a] - z[b]) * inv_h;
         double w, dw;
-        if (q < 1.0) {
-          w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-          dw = -3.0 * q + 2.25 * q * q;
-        } else {
-          const double t = 2.0 - q;
-          w = 0.25 * t * t * t;
-          dw = -0.75 * t * t;
-        }
+        kernel_w_dw(q, w, dw);
         sw += m[b] * w;
         swd += m[b] * (w + q * dw);
       };

@@ -10,24 +10,6 @@
 
 namespace adl::sph {
 namespace {
-// M4 w(q) and dw/dq for q < 2 (kernel.hpp), both at once
-inline void kernel_w_dw(double q, double& w, double& dw) {
-  if (q < 1.0) {
-    w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    dw = -3.0 * q + 2.25 * q * q;
-  } else if (q < 2.0) {
-    const double t = 2.0 - q;
-    w = 0.25 * t * t * t;
-    dw = -0.75 * t * t;
-  } else {
-    w = dw = 0.0;
-  }
-}
-// d2w/dq2 for q < 2
-inline double kernel_d2w(double q) {
-  if (q < 1.0) return -3.0 + 4.5 * q;
-  return q < 2.0 ? 1.5 * (2.0 - q) : 0.0;
-}
 // a row pointer shifted so that row[c] is the entry of column c (band row a, half-width w)
 inline double* band_row(std::vector<double>& m, long w, long a) {
   return m.data() + size_t(a) * size_t(2 * w + 1) + w - a;

@@ -30,24 +30,6 @@ void update_ion_masses(const std::vector<double>& z, const std::vector<double>& 
   for (size_t a = 0; a < z.size(); ++a) mass[a] *= rho_i[a] / rho_sum[a];  // eq. (22)
 }
 
-void neutral_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
-                         const std::vector<double>& z_n, const std::vector<double>& m_n,
-                         const std::vector<double>& rho_n, const std::vector<double>& v_n,
-                         std::vector<double>& out) {
-  out.resize(x.size());
-  SortedWalker walk(z_n);
-  for (size_t k = 0; k < x.size(); ++k) {
-    const auto [lo, hi] = walk.range_within(x[k], kKernelSupport * h_x[k]);
-    double sum = 0.0, shepard = 0.0;
-    for (size_t b = lo; b < hi; ++b) {
-      const double w = m_n[b] / rho_n[b] * kernel(x[k] - z_n[b], h_x[k]);
-      sum += w * v_n[b];
-      shepard += w;
-    }
-    out[k] = shepard > 0.0 ? sum / shepard : 0.0;
-  }
-}
-
 void neutral_density_and_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
                                      const std::vector<double>& z_n, const std::vector<double>& m_n,
                                      const std::vector<double>& rho_n,

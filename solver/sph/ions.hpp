@@ -32,15 +32,10 @@ void update_ion_masses(const std::vector<double>& z, const std::vector<double>& 
                        const std::vector<double>& rho_i, std::vector<double>& mass,
                        std::vector<double>& rho_sum);
 
-// Eq. (26), first term: neutral velocity at the ions, sum_beta m_beta / rho_beta v_beta W,
+// Eq. (26), first term, and the neutral density at the ions, in one pass over the neutral
+// neighbours: rho_out as density_at (density.hpp); v_out = sum_beta m_beta / rho_beta v_beta W
 // divided by the Shepard sum sum_beta m_beta / rho_beta W (exact for a uniform velocity, also
 // at the edges where the neighbour set is one-sided).
-void neutral_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
-                         const std::vector<double>& z_n, const std::vector<double>& m_n,
-                         const std::vector<double>& rho_n, const std::vector<double>& v_n,
-                         std::vector<double>& out);
-// Both in one pass over the neutral neighbours: rho_out as density_at (density.hpp), v_out as
-// neutral_velocity_at.
 void neutral_density_and_velocity_at(const std::vector<double>& x, const std::vector<double>& h_x,
                                      const std::vector<double>& z_n, const std::vector<double>& m_n,
                                      const std::vector<double>& rho_n,

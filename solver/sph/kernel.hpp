@@ -31,6 +31,26 @@ inline double kernel_dw(double q) {
   return 0.0;
 }
 
+// w(q) and dw/dq at once (q >= 0; zero beyond 2)
+inline void kernel_w_dw(double q, double& w, double& dw) {
+  if (q < 1.0) {
+    w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    dw = -3.0 * q + 2.25 * q * q;
+  } else if (q < 2.0) {
+    const double t = 2.0 - q;
+    w = 0.25 * t * t * t;
+    dw = -0.75 * t * t;
+  } else {
+    w = dw = 0.0;
+  }
+}
+
+// d2w/dq2
+inline double kernel_d2w(double q) {
+  if (q < 1.0) return -3.0 + 4.5 * q;
+  return q < 2.0 ? 1.5 * (2.0 - q) : 0.0;
+}
+
 inline double kernel(double dz, double h) { return kKernelNorm1D / h * kernel_w(std::abs(dz) / h); }
 
 // dW/dz evaluated at dz = z_a - z_b (the gradient with respect to z_a).
