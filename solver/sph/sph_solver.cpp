@@ -538,20 +538,20 @@ void SphSolver::drift_ions_implicit(double dt) {
   // in the same order? Where not, the last step's rate is no history (a neighbour left or
   // changed its kind: its field jumps), and the row takes the linearised BDF2 form (with
   // C x 0.01 at N = 16000 the edge ions' drift rang and grew otherwise).
-  long max_id = 0;
-  for (long id : i_.id) max_id = std::max(max_id, id);
-  for (long id : implicit_ids_) max_id = std::max(max_id, id);
-  implicit_prev_index_.assign(size_t(max_id + 1), -1);
-  for (size_t k = 0; k < implicit_ids_.size(); ++k)
-    if (implicit_ids_[k] >= 0) implicit_prev_index_[size_t(implicit_ids_[k])] = long(k);
-  implicit_index_.assign(size_t(max_id + 1), -1);
-  for (size_t k = 0; k < n; ++k)
-    if (i_.id[k] >= 0) implicit_index_[size_t(i_.id[k])] = long(k);
   bool same_ions = implicit_ids_.size() == n;
   for (size_t k = 0; k < n && same_ions; ++k)
     same_ions = implicit_ids_[k] == (implicit_active_[k] ? i_.id[k] : -1);
   implicit_history_ok_.assign(n, 1);
   if (!same_ions) {
+    long max_id = 0;  // id -> index, then and now
+    for (long id : i_.id) max_id = std::max(max_id, id);
+    for (long id : implicit_ids_) max_id = std::max(max_id, id);
+    implicit_prev_index_.assign(size_t(max_id + 1), -1);
+    for (size_t k = 0; k < implicit_ids_.size(); ++k)
+      if (implicit_ids_[k] >= 0) implicit_prev_index_[size_t(implicit_ids_[k])] = long(k);
+    implicit_index_.assign(size_t(max_id + 1), -1);
+    for (size_t k = 0; k < n; ++k)
+      if (i_.id[k] >= 0) implicit_index_[size_t(i_.id[k])] = long(k);
     const long reach = std::max(implicit_.half_width(), 8);
     for (size_t k = 0; k < n; ++k) {
       if (!implicit_active_[k]) continue;
