@@ -71,6 +71,12 @@ std::vector<ParamSpec> sph_param_specs() {
        "initial B); constant = that of the outermost cloud ion (zero gradient); alpha = B^2/rho "
        "of the outermost cloud ion kept",
        "sph", {"constant", "alpha", "envelope"}},
+      {"sph_boundary_spacing", "1", K::Choice, 0, 0, 1,
+       "spacing of the boundary ions: edge_volume = the outermost cloud ion's own volume 1/n "
+       "(its h / sph_eta of the last evaluation; they move rigidly with it); edge_pair = the "
+       "spacing of the two outermost cloud ions (a close pair there packs the boundary ions and "
+       "drives the edge ion out: the time step collapses at N = 16000, alpha0 = 10, C x 0.01, "
+       "docs/stability.md)", "sph", {"edge_volume", "edge_pair"}},
       {"sph_edge_ions", "1", K::Choice, 0, 0, 1,
        "ions that drift beyond the outermost cloud neutral: escape = leave the layer with their "
        "flux (booked as escaped, like bared ions); freeze = kept, frozen into the boundary "

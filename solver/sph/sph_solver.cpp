@@ -77,6 +77,7 @@ SphConfig SphConfig::from(const Params& p) {
   c.boundary_field = bf == "alpha"      ? SphConfig::BoundaryField::Alpha
                      : bf == "envelope" ? SphConfig::BoundaryField::Envelope
                                         : SphConfig::BoundaryField::Constant;
+  c.boundary_pair_spacing = p.choice("sph_boundary_spacing") == "edge_pair";
   c.edge_ions_escape = p.choice("sph_edge_ions") == "escape";
   c.boundary_linear = p.choice("sph_boundary_extrapolation") == "linear";
   c.gradient_correction = p.boolean("sph_gradient_correction");
@@ -233,9 +234,10 @@ void SphSolver::sort_species() {
   if (sorting_permutation(i_.z, perm_)) i_.permute(perm_, scratch_);
 }
 
-// Boundary ions: boundary_ions_per_side_ particles (4 h deep) continuing the spacing of the
-// two outermost ions on each side, rebuilt at every evaluation after dropping the old ones
-// and the bared ions. They complete the neighbour sets of the edge ions; their field is set
+// Boundary ions: boundary_ions_per_side_ particles (4 h deep) beyond the outermost cloud ion
+// on each side, at its own volume 1/n = h/eta (h of the last evaluation, so they move rigidly
+// with it) or, sph_boundary_spacing = edge_pair, at the spacing of the two outermost ions;
+// rebuilt at every evaluation after dropping the old ones and the bared ions. They complete the neighbour sets of the edge ions; their field is set
 // by extrapolate_boundary_field, their drift linearly extrapolated (paper section 3); they
 // never move (the next evaluation rebuilds them).
 void SphSolver::rebuild_boundary_ions() {
@@ -252,7 +254,7 @@ void SphSolver::rebuild_boundary_ions() {
   for (size_t j = 1; j <= nb; ++j) {
     for (size_t k : {lo - j, hi + j}) {
       const BoundaryRule r = boundary_rule(k);
-      i_.z[k] = i_.z[r.edge] + r.j * (i_.z[r.edge] - i_.z[r.inner]);
+      i_.z[k] = i_.z[r.edge] + r.j * r.spacing;
       i_.h[k] = i_.h[r.edge];
     }
   }
@@ -264,6 +266,11 @@ SphSolver::BoundaryRule SphSolver::boundary_rule(size_t k) const {
   r.edge = k < lo ? lo : hi;
   r.inner = k < lo ? lo + 1 : hi - 1;
   r.j = k < lo ? double(lo - k) : double(k - hi);
+  // edge_pair: a close pair at the edge packs the boundary ions, raising the edge ion's n and
+  // B, which drives it out faster the closer the pair (a runaway at N = 16000, stability.md)
+  r.follows_pair = cfg_.boundary_pair_spacing;
+  r.spacing = r.follows_pair ? i_.z[r.edge] - i_.z[r.inner]
+                             : (k < lo ? -1.0 : 1.0) * i_.h[r.edge] / cfg_.eta;
   r.envelope = cfg_.boundary_field == SphConfig::BoundaryField::Envelope;
   const double rho_edge = i_.rho_n[r.edge];
   r.field_scale = r.envelope ? 0.0
@@ -595,7 +602,9 @@ void SphSolver::drift_ions_implicit(double dt) {
     implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
     if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
     const BoundaryRule r = boundary_rule(k);
-    implicit_position_[k] = {{long(r.edge), long(r.inner)}, {1.0 + r.j, -r.j}};
+    implicit_position_[k] = r.follows_pair
+                                ? PositionMap{{long(r.edge), long(r.inner)}, {1.0 + r.j, -r.j}}
+                                : PositionMap{{long(r.edge), long(r.edge)}, {1.0, 0.0}};
     implicit_source_[k] = long(r.edge);
     implicit_factor_[k] = i_.flux[r.edge] * r.field_scale;
   }

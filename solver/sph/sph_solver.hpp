@@ -51,6 +51,7 @@ struct SphConfig {
   bool gradient_correction = true;       // normalised field gradient in the drift
   enum class BoundaryField { Constant, Alpha, Envelope };
   BoundaryField boundary_field = BoundaryField::Envelope;  // field of the boundary ions
+  bool boundary_pair_spacing = false;    // boundary ions at the edge pair's spacing (else 1/n_edge)
   bool edge_ions_escape = true;          // ions beyond the neutral edge leave (else freeze)
   bool boundary_linear = false;          // boundary-neutral accelerations: linear (paper) or constant
   // Energy equation (eq. 28; parameter energy_equation): u per neutral, p = (gamma-1) rho u,
@@ -166,11 +167,14 @@ class SphSolver final : public Solver {
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
   // How boundary ion k is built, for rebuild_boundary_ions, extrapolate_boundary_field and
-  // the implicit drift's Jacobian alike: z_k = z_edge + j (z_edge - z_inner) and
-  // B_k = field_scale B_edge (envelope mode: B_k from rho_n at z_k alone, field_scale 0)
+  // the implicit drift's Jacobian alike: z_k = z_edge + j spacing, spacing = z_edge - z_inner
+  // (edge_pair) or +-h_edge / eta held (edge_volume), and B_k = field_scale B_edge (envelope
+  // mode: B_k from rho_n at z_k alone, field_scale 0)
   struct BoundaryRule {
     size_t edge = 0, inner = 0;
     double j = 0.0;
+    bool follows_pair = false;  // the spacing moves with z_inner (edge_pair)
+    double spacing = 0.0;       // signed, outward
     bool envelope = false;
     double field_scale = 0.0;
   };
