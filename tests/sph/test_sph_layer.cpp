@@ -126,15 +126,15 @@ double b_error(const sph::SphSolver& s, const Profile& ref, const Params& p) {
 TEST(SphLayer, PaperRunMatchesTheConvergedSolutionsAndConvergesWithN) {
   // Issue 3: the paper's run (N = 1000, alpha0 = 1, t = 5.65e4 yr), ion B(z) within 2%
   // (L1 relative, |z| <= 3 z_inf) of the converged finite-difference solution, and the error
-  // falling with N. Measured (docs/validation.md): against the truncated grid 1.9e-2, 7.1e-3,
-  // 2.3e-3 at N = 250, 500, 1000 (observed order 1.5-1.6); against fd 3.1e-3 at N = 1000.
+  // falling with N. Measured (docs/validation.md): against the truncated grid 2.0e-2, 7.1e-3,
+  // 2.5e-3 at N = 250, 500, 1000 (observed order 1.5); against fd 3.9e-3 at N = 1000.
   constexpr double kIssueBTol = 2e-2;      // issue 3, against the converged fd solution
   constexpr double kPaperRunBTol = 5e-3;   // what the method gives at N = 1000, with margin
-  constexpr double kPaperRunRhoTol = 2e-3; // rho(z), same norm (measured 4.4e-4)
+  constexpr double kPaperRunRhoTol = 2e-3; // rho(z), same norm (measured 4.6e-4)
   constexpr double kMinOrder = 1.0;        // observed order 250 -> 1000 (measured 1.5)
   // flux: what each ion carries plus what left with the escaped ions is exact; the integral
   // with the paper's ion volumes m_b / rho_i,b (eq. 22) plus the escaped flux holds to 1e-3 at
-  // N = 1000 (measured 8e-5), to 5e-3 at N = 250 and 500 (measured 2.8e-3, 1.3e-3)
+  // N = 1000 (measured 1.5e-4), to 5e-3 at N = 250 and 500 (measured 5.0e-4, 6.3e-4)
   constexpr double kFluxTol = 1e-3, kCoarseFluxTol = 5e-3;
   Params p = layer_params(1000);
   const double t_end = 5.65e4 * si::yr / p.tilde_units().time;  // t~ = 1.0504
@@ -153,14 +153,15 @@ TEST(SphLayer, PaperRunMatchesTheConvergedSolutionsAndConvergesWithN) {
     const Diagnostics d = s.diagnostics();
     const double e = b_error(s, grid_ref, p);
     errors.push_back(e);
+    const double flux_change =
+        (d.get("flux") + d.get("flux_escaped")) / (d0.get("flux") + d0.get("flux_escaped")) - 1.0;
     std::printf("N = %ld to 5.65e4 yr: B L1_rel vs truncated grid %.3e, vs fd %.3e; %ld steps, "
-                "%.0f escaped ions, %.2f s\n", n, e, b_error(s, fd_ref, p), d.steps,
-                d.get("escaped"), wall);
+                "%.0f escaped ions, flux integral + escaped %+.1e, %.2f s\n", n, e,
+                b_error(s, fd_ref, p), d.steps, d.get("escaped"), flux_change, wall);
     EXPECT_EQ(d.get("neutral_mass"), d0.get("neutral_mass"));  // masses never change: exact
     EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
                 d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
-    EXPECT_NEAR((d.get("flux") + d.get("flux_escaped")) / (d0.get("flux") + d0.get("flux_escaped")),
-                1.0, n >= 1000 ? kFluxTol : kCoarseFluxTol) << n;
+    EXPECT_NEAR(flux_change, 0.0, n >= 1000 ? kFluxTol : kCoarseFluxTol) << n;
     if (n == 1000) {
       EXPECT_LT(b_error(s, fd_ref, p), kIssueBTol);
       EXPECT_LT(e, kPaperRunBTol);
@@ -181,7 +182,7 @@ TEST(SphLayer, PaperRunMatchesTheConvergedSolutionsAndConvergesWithN) {
 
 TEST(SphLayer, Eq23AgainstEq24OnTheSameRun) {
   // Both drift formulas on the paper's set-up to t~ = 0.1, against the truncated grid.
-  // Measured: eq. (24) 1.0e-3, eq. (23) 5.3e-4 (eq. 23 later blows its edge out: docs/sph.md).
+  // Measured: eq. (24) 9.2e-4, eq. (23) 4.3e-4 (eq. 23 later blows its edge out: docs/sph.md).
   constexpr double kEarlyBTol = 3e-3;
   Params p = layer_params(1000);
   const Profile ref = truncated_grid_reference(p, 0.1);
@@ -274,7 +275,7 @@ TEST(SphLayer, ImplicitJacobianReuseKeepsTheResult) {
   // sph_jacobian_reuse: a Jacobian of up to 8 (default) or 16 steps ago, scaled to the step,
   // keeps SBDF2 consistent; the field must match the fresh-Jacobian run far below the error
   // against the grid (6e-3 at N = 500, docs/validation.md)
-  constexpr double kReuseBTol = 1e-5;  // B L1_rel, reuse 8 and 16 against reuse 1 (measured 1.4e-6, 1.8e-6)
+  constexpr double kReuseBTol = 1e-5;  // B L1_rel, reuse 8 and 16 against reuse 1 (measured 2.9e-7, 6.0e-7)
   const Params p = layer_params(500);
   const std::vector<Profile> runs = runs_over(p, "sph_jacobian_reuse", {1.0, 8.0, 16.0}, 0.3);
   const auto diff = [&](const Profile& r) { return b_difference(r, runs[0], p); };
@@ -287,9 +288,9 @@ TEST(SphLayer, ImplicitJacobianReuseKeepsTheResult) {
 TEST(SphLayer, ImplicitHardCaseFastDiffusion) {
   // alpha0 = 10 and C x 0.01 (the drift 100x faster against the dynamics): the rkl2 mode
   // needs 30+ stages a step there; the implicit step needs one solve. It must finish, keep its
-  // books and converge to the diffusion mode's field as the step falls. Measured: 8 steps to
-  // t~ = 0.3 (C = 0.6) differ by 5.5e-3 (the fast initial transient in 8 steps), 26 steps
-  // (C = 0.15) by 7.1e-4, 53 steps by 1.9e-4; rkl2 (one step, 79 stages): 1.0e-4.
+  // books and converge to the diffusion mode's field as the step falls. Measured: 9 steps to
+  // t~ = 0.3 (C = 0.6) differ by 4.8e-3 (the fast initial transient in 9 steps), 29 steps
+  // (C = 0.15) by 6.2e-4.
   constexpr double kDefaultStepTol = 1e-2;  // B L1_rel against diffusion mode, C = 0.6
   constexpr double kQuarterStepTol = 1e-3;  // the same at C = 0.15
   Params p = layer_params(500);
@@ -314,6 +315,40 @@ TEST(SphLayer, ImplicitHardCaseFastDiffusion) {
   const Diagnostics d = s.diagnostics();
   EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
               d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
+}
+
+TEST(SphLayer, BoundaryIonsAtTheEdgeVolumeHoldTheResolvedEdge) {
+  // alpha0 = 10, C x 0.01, eps' = 0 at N = 16000 (stability matrix): the edge ions drift at
+  // ~2000 a and leave about one a step. With the boundary ions at the spacing of the two
+  // outermost ions (edge_pair), a close pair there after an escape packs them, the edge ion's
+  // n and B rise and drive it out: the step collapses at t~ = 0.014 (measured; also with the
+  // explicit diffusion mode, so the semi-discrete edge, not the time integrator). At the edge
+  // ion's own volume (edge_volume, default) they move rigidly with it: measured 24 steps to
+  // t~ = 0.03, 42 ions escaped, the step then 0.78 x the first.
+  constexpr double kStepKeptTol = 0.2;  // last allowed step / first: no collapse
+  Params p = layer_params(16000);
+  p.set("alpha0", 10.0);
+  p.set("ion_c", 7.5e-17);
+  p.set("ion_c_prime", 0.0);
+  constexpr double kT = 0.03;
+  sph::SphSolver s(p);
+  const Diagnostics d0 = s.diagnostics();
+  s.step(1e30);
+  const double dt_first = s.diagnostics().dt;
+  s.advance_to(kT);
+  s.step(1e30);  // the step the criteria allow now
+  const Diagnostics d1 = s.diagnostics();
+  const double ratio = d1.dt / dt_first;
+  std::printf("N = 16000, alpha0 = 10, C x 0.01: edge_volume to t~ = %.2f in %ld steps, %g "
+              "ions escaped, step now %.2f x the first\n", kT, d1.steps, d1.get("escaped"), ratio);
+  EXPECT_GT(ratio, kStepKeptTol);
+  EXPECT_GT(d1.get("escaped"), 10.0);  // the hard part: ions leave through the edge
+  EXPECT_NEAR(d1.get("flux_carried") + d1.get("flux_escaped"),
+              d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
+  p.set("sph_boundary_spacing", std::string("edge_pair"));
+  const std::string stop = stop_message(p, kT);
+  std::printf("edge_pair: %s\n", stop.c_str());
+  EXPECT_NE(stop.find("the time step fell"), std::string::npos) << stop;
 }
 
 TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
