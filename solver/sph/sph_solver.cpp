@@ -880,19 +880,7 @@ void SphSolver::advance_to(double t_tilde) {
     report_progress(time());
     // an unstable ambipolar step shows as B overshooting back and forth, more every step
     oscillation_.observe(i_.id, i_.B, i_.flag);
-    if (oscillation_.unstable())
-      throw std::runtime_error(
-          "sph: unstable step at t~ = " + fmt(time()) + " (step " +
-          std::to_string(steps_) + "): the field of ion " + std::to_string(oscillation_.ion()) +
-          " has overshot back and forth " + std::to_string(oscillation_.steps()) +
-          " steps in a row, growing x" + fmt(oscillation_.growth()) + " (last change " +
-          fmt(oscillation_.relative_change()) + " of B); " +
-          (max_diffusion_ratio_ > 1.0
-               ? "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
-                     " x its explicit limit h^2/2D: use sph_timestep=implicit, rkl2 or diffusion"
-               : "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
-                     fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower "
-                     "sph_courant"));
+    if (oscillation_.unstable()) throw std::runtime_error(oscillation_message());
     // a collapsing step is a failing run: stop with the cause instead of grinding on
     std::string name;
     const double dt_now = allowed_step(&name);
@@ -927,6 +915,51 @@ void SphSolver::advance_to(double t_tilde) {
           " -> " + fmt(rho_c) + " (tilde)" + cause);
     }
   }
+}
+
+// The unstable-step stop: the ion, its growth and what the step was against the drift's
+// explicit limit. The implicit and rkl2 drifts have no such limit, so there the cause is the
+// hydrodynamic step or the discretisation; next to the edge (within the boundary ions' depth
+// in cloud ions) the edge treatment is named as well (docs/stability.md).
+std::string SphSolver::oscillation_message() const {
+  const long id = oscillation_.ion();
+  long rank = -1;  // cloud ions between it and the nearer edge, itself included
+  long below = 0;
+  long cloud = 0;
+  for (size_t k = 0; k < i_.size(); ++k) {
+    if (!is_cloud(i_.flag[k])) continue;
+    ++cloud;
+    if (i_.id[k] == id) below = cloud;
+  }
+  if (below > 0) rank = std::min(below, cloud - below + 1);
+  const std::string place =
+      rank > 0 ? "; ion " + std::to_string(id) + " is cloud ion " + std::to_string(rank) +
+                     " from the layer's edge"
+               : "";
+  const bool near_edge = rank > 0 && rank <= long(boundary_ions_per_side_);
+  const std::string edge =
+      near_edge ? "; if a lower sph_courant stops too, the edge treatment is the cause "
+                  "(sph_edge_ions, sph_boundary_field, sph_boundary_spacing; docs/stability.md)"
+                : "";
+  std::string cause;
+  if (max_diffusion_ratio_ > 1.0) {
+    cause = "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
+            " x its explicit limit h^2/2D: use sph_timestep=implicit, rkl2 or diffusion" + place;
+  } else if (cfg_.timestep == TimestepMode::Implicit || cfg_.timestep == TimestepMode::Rkl2) {
+    cause = std::string("the drift is ") +
+            (cfg_.timestep == TimestepMode::Implicit ? "implicit" : "super-time-stepped") +
+            " (no h^2/2D limit), so the hydrodynamic step (sph_courant = " + fmt(cfg_.courant) +
+            ") or the discretisation rings: lower sph_courant" + place + edge;
+  } else {
+    cause = "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
+            fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower sph_courant" +
+            place + edge;
+  }
+  return "sph: unstable step at t~ = " + fmt(time()) + " (step " + std::to_string(steps_) +
+         "): the field of ion " + std::to_string(id) + " has overshot back and forth " +
+         std::to_string(oscillation_.steps()) + " steps in a row, growing x" +
+         fmt(oscillation_.growth()) + " (last change " + fmt(oscillation_.relative_change()) +
+         " of B); " + cause;
 }
 
 double SphSolver::neutral_mass() const {

@@ -179,6 +179,7 @@ class SphSolver final : public Solver {
     double field_scale = 0.0;
   };
   BoundaryRule boundary_rule(size_t k) const;
+  std::string oscillation_message() const;  // the unstable-step stop, with its cause
   void check_finite() const;
   // energy equation: u over dt (adiabatic rate of the step's start, cooling implicit), boundary u
   void advance_internal_energy(double dt);

@@ -411,6 +411,23 @@ TEST(SphLayer, HardCaseWeakFieldRunsStably) {
   p.set("sph_courant", 0.8);  // the leapfrog instability at C = 0.8 must be detected
   const std::string msg = stop_message(p, 0.3);
   EXPECT_NE(msg.find("lower sph_courant"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("edge treatment"), std::string::npos) << msg;  // an inner ion (231st)
+}
+
+TEST(SphLayer, UnstableStepNextToTheEdgeNamesTheEdge) {
+  // Edge ions frozen with the envelope field (a known limit, docs/sph.md): the outermost
+  // cloud ion's B rings at t~ = 0.65 (measured; a lower sph_courant stops too). The implicit
+  // drift has no h^2/2D limit, so the stop must not claim the drift kept one, and must place
+  // the ion at the edge and name the edge treatment.
+  Params p = layer_params(1000);
+  p.set("sph_edge_ions", std::string("freeze"));
+  const std::string msg = stop_message(p, 1.0504);
+  std::printf("%s\n", msg.c_str());
+  EXPECT_NE(msg.find("unstable step"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the drift is implicit"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("kept within its limit"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cloud ion 1 from the layer's edge"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("edge treatment"), std::string::npos) << msg;
 }
 
 TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
