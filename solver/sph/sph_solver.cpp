@@ -902,7 +902,9 @@ void SphSolver::advance_to(double t_tilde) {
             rate = std::abs(i_.v[k]) / i_.h[k], fastest = k;
         const double to_z = cfg_.code.length / cfg_.tilde.length;
         cause = " (unchanged): not a collapse; the fastest ion, " +
-                std::to_string(i_.id[fastest]) + " at z~ = " + fmt(i_.z[fastest] * to_z) +
+                std::to_string(i_.id[fastest]) + " (cloud ion " +
+                std::to_string(cloud_rank_from_edge(i_.id[fastest])) +
+                " from the layer's edge) at z~ = " + fmt(i_.z[fastest] * to_z) +
                 ", drifts at " + fmt(std::abs(i_.v[fastest]) / cfg_.sound_speed) +
                 " a (the neutrals end at z~ = +-" +
                 fmt(std::max(std::abs(n_.z.front()), std::abs(n_.z.back())) * to_z) + ")";
@@ -921,17 +923,19 @@ void SphSolver::advance_to(double t_tilde) {
 // explicit limit. The implicit and rkl2 drifts have no such limit, so there the cause is the
 // hydrodynamic step or the discretisation; next to the edge (within the boundary ions' depth
 // in cloud ions) the edge treatment is named as well (docs/stability.md).
-std::string SphSolver::oscillation_message() const {
-  const long id = oscillation_.ion();
-  long rank = -1;  // cloud ions between it and the nearer edge, itself included
-  long below = 0;
-  long cloud = 0;
+long SphSolver::cloud_rank_from_edge(long id) const {
+  long below = 0, cloud = 0;
   for (size_t k = 0; k < i_.size(); ++k) {
     if (!is_cloud(i_.flag[k])) continue;
     ++cloud;
     if (i_.id[k] == id) below = cloud;
   }
-  if (below > 0) rank = std::min(below, cloud - below + 1);
+  return below > 0 ? std::min(below, cloud - below + 1) : -1;
+}
+
+std::string SphSolver::oscillation_message() const {
+  const long id = oscillation_.ion();
+  const long rank = cloud_rank_from_edge(id);
   const std::string place =
       rank > 0 ? "; ion " + std::to_string(id) + " is cloud ion " + std::to_string(rank) +
                      " from the layer's edge"

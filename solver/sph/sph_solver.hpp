@@ -180,6 +180,7 @@ class SphSolver final : public Solver {
   };
   BoundaryRule boundary_rule(size_t k) const;
   std::string oscillation_message() const;  // the unstable-step stop, with its cause
+  long cloud_rank_from_edge(long id) const;  // 1 = outermost cloud ion; -1: not a cloud ion
   void check_finite() const;
   // energy equation: u over dt (adiabatic rate of the step's start, cooling implicit), boundary u
   void advance_internal_energy(double dt);

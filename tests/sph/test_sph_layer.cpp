@@ -349,6 +349,7 @@ TEST(SphLayer, BoundaryIonsAtTheEdgeVolumeHoldTheResolvedEdge) {
   const std::string stop = stop_message(p, kT);
   std::printf("edge_pair: %s\n", stop.c_str());
   EXPECT_NE(stop.find("the time step fell"), std::string::npos) << stop;
+  EXPECT_NE(stop.find("(cloud ion 1 from the layer's edge)"), std::string::npos) << stop;
 }
 
 TEST(SphLayer, TimestepCriteriaReportedAndPaperModeIsAlfvenLimited) {
