@@ -28,7 +28,8 @@
 namespace adl::sph {
 
 // dz_k = weight[0] dz_source[0] + weight[1] dz_source[1]: an ion whose position is set from
-// others (a boundary ion placed at the edge spacing); {k, k}, {1, 0} for an ion of its own
+// others (a boundary ion: {edge, edge}, {1, 0} moving rigidly with the edge ion, or {edge,
+// inner}, {1 + j, -j} at the edge pair's spacing); {k, k}, {1, 0} for an ion of its own
 struct PositionMap {
   long source[2];
   double weight[2];
