@@ -123,6 +123,76 @@ TEST(ImplicitDrift, JacobianIsTheDriftsDerivativeWithTheMassesHeld) {
   }
 }
 
+TEST(ImplicitDrift, JacobianFollowsTheBoundaryIonsPositionMap) {
+  // The solver's boundary ions are held (no drift of their own) but placed from the edge ions
+  // (SphSolver::boundary_rule): rigidly with the edge ion (edge_volume, {edge, edge}, {1, 0})
+  // or at the edge pair's spacing (edge_pair, {edge, inner}, {1 + j, -j}). J must carry that
+  // map: every drifting row against central differences in which the boundary ions move by the
+  // map, on a line with a smooth field (no degenerate front), masses held.
+  constexpr double kMappedTol = 1e-6;  // ||J - J_fd||_F / ||J_fd||_F over the drifting rows
+  const int n = 60, nb = 6;            // nb boundary ions each side
+  const double dx = 0.1;
+  for (const bool rigid : {true, false}) {
+    barenblatt::Ions ions;
+    for (int k = 0; k < n; ++k) {
+      ions.z.push_back((k - 0.5 * (n - 1)) * dx);
+      ions.flux.push_back(dx * (1.0 + 0.3 * std::sin(ions.z.back())));  // B = Phi n ~ 1 + 0.3 sin z
+      ions.h.push_back(kEta * dx);
+      ions.mass.push_back(dx);
+    }
+    ions.rho_i.assign(size_t(n), 1.0);
+    ions.rho_n.assign(size_t(n), 1.0);
+    std::vector<std::uint8_t> active(size_t(n), 1);
+    std::vector<PositionMap> map(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) map[size_t(k)] = {{k, k}, {1.0, 0.0}};
+    for (int j = 1; j <= nb; ++j) {
+      for (const int side : {-1, 1}) {
+        const int k = side < 0 ? nb - j : n - 1 - nb + j;
+        const int edge = side < 0 ? nb : n - 1 - nb, inner = edge - side;
+        active[size_t(k)] = 0;
+        map[size_t(k)] = rigid ? PositionMap{{edge, edge}, {1.0, 0.0}}
+                               : PositionMap{{edge, inner}, {1.0 + j, -double(j)}};
+      }
+    }
+    Drift d(ions, inputs(DriftFormula::Eq24, true));
+    d.update_masses = false;
+    d.evaluate();
+    ImplicitDriftState st = d.state(active);
+    st.position_map = &map;
+    ImplicitDrift imp;
+    imp.assemble(st, d.in);
+    const std::vector<double> Jv = imp.jacobian_dense();
+    const barenblatt::Ions base = d.ions;
+    const double eps = 1e-7 * dx;
+    double num = 0.0, den = 0.0, mapped = 0.0;
+    for (int c = 0; c < n; ++c) {
+      if (!active[size_t(c)]) continue;
+      std::vector<double> vp;
+      for (const double sgn : {1.0, -1.0}) {
+        d.ions = base;
+        for (int k = 0; k < n; ++k)
+          for (int q = 0; q < 2; ++q)
+            if (map[size_t(k)].source[q] == c && (k == c || !active[size_t(k)]))
+              d.ions.z[size_t(k)] += sgn * eps * map[size_t(k)].weight[q];
+        d.evaluate();
+        if (sgn > 0) vp = d.vd;
+      }
+      for (int a = 0; a < n; ++a) {
+        if (!active[size_t(a)]) continue;
+        const double fd = (vp[size_t(a)] - d.vd[size_t(a)]) / (2.0 * eps);
+        const double e = Jv[size_t(a * n + c)] - fd;
+        num += e * e, den += fd * fd;
+        if (c == nb || c == nb + 1) mapped += fd * fd;  // columns the boundary ions follow
+      }
+    }
+    const double rel = std::sqrt(num / den);
+    std::printf("%s boundary ions: J vs finite differences over the drifting rows %.2e\n",
+                rigid ? "rigid (edge_volume)" : "edge-pair (edge_pair)", rel);
+    EXPECT_LT(rel, kMappedTol) << (rigid ? "rigid" : "edge pair");
+    EXPECT_GT(mapped, 0.0);
+  }
+}
+
 TEST(ImplicitDrift, BandedSolveMatchesDenseLu) {
   constexpr double kSolveTol = 1e-10;  // relative max difference against Eigen's dense LU
   const int n = 120;
