@@ -130,6 +130,14 @@ double neville(const double* x, const double* y, int n, double xq) {
   return result;
 }
 
+double lagrange4(const double* x, const double* y, double xq) {
+  const double d0 = xq - x[0], d1 = xq - x[1], d2 = xq - x[2], d3 = xq - x[3];
+  const double x01 = x[0] - x[1], x02 = x[0] - x[2], x03 = x[0] - x[3];
+  const double x12 = x[1] - x[2], x13 = x[1] - x[3], x23 = x[2] - x[3];
+  return y[0] * (d1 * d2 * d3) / (x01 * x02 * x03) - y[1] * (d0 * d2 * d3) / (x01 * x12 * x13) +
+         y[2] * (d0 * d1 * d3) / (x02 * x12 * x23) - y[3] * (d0 * d1 * d2) / (x03 * x13 * x23);
+}
+
 void interpolate_from_nearest(const std::vector<double>& x, const std::vector<double>& z,
                               const std::vector<double>& f, int points,
                               std::vector<double>& out) {
@@ -161,7 +169,7 @@ void interpolate_from_nearest(const std::vector<double>& x, const std::vector<do
       for (size_t i = lo + 1; i < hi; ++i)
         if (z[i] == z[i - 1]) distinct = false;
       if (!distinct) m = 1, lo = nearest;
-      out[q] = neville(&z[lo], &f[lo], m, x[q]);
+      out[q] = m == 4 ? lagrange4(&z[lo], &f[lo], x[q]) : neville(&z[lo], &f[lo], m, x[q]);
     }
   }
 }

@@ -74,8 +74,13 @@ void drift_velocity(const std::vector<double>& z, const std::vector<double>& h,
 // decreasing size. n <= 16.
 double neville(const double* x, const double* y, int n, double xq);
 
-// Value of an ion field at the neutral positions: Neville interpolation through the `points`
-// ions nearest to each neutral (z_ions sorted).
+// The cubic through four points (x_k, y_k) at xq in Lagrange form: the same polynomial as
+// neville(x, y, 4, xq), with four independent divisions instead of a chain of six (the
+// interpolation of v_d at the neutrals was 11 % of a run). The x_k distinct.
+double lagrange4(const double* x, const double* y, double xq);
+
+// Value of an ion field at the neutral positions: the polynomial through the `points` ions
+// nearest to each neutral (z_ions sorted): lagrange4 for 4 points, Neville otherwise.
 void interpolate_from_nearest(const std::vector<double>& x, const std::vector<double>& z_ions,
                               const std::vector<double>& f_ions, int points,
                               std::vector<double>& out);

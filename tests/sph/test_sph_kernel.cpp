@@ -145,6 +145,20 @@ TEST(Neville, ReproducesPolynomialsAndInterpolatesNearest) {
   for (int k = 0; k < 4; ++k) y[k] = 1.0 - 2.0 * x[k] + 0.5 * x[k] * x[k] * x[k];
   for (double q : {-0.3, 0.2, 0.77, 1.5, 2.4})
     EXPECT_NEAR(neville(x, y, 4, q), 1.0 - 2.0 * q + 0.5 * q * q * q, 1e-12) << q;
+  // lagrange4 (the 4-point path of interpolate_from_nearest) is the same cubic
+  constexpr double kSameCubicTol = 1e-12;  // relative to max |y|
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    double xs[4], ys[4], ymax = 0.0;
+    xs[0] = u(rng);
+    for (int k = 1; k < 4; ++k) xs[k] = xs[k - 1] + 0.05 + u(rng);
+    for (int k = 0; k < 4; ++k) ys[k] = 2.0 * u(rng) - 1.0, ymax = std::max(ymax, std::abs(ys[k]));
+    const double q = xs[0] - 0.5 + (xs[3] - xs[0] + 1.0) * u(rng);
+    EXPECT_NEAR(lagrange4(xs, ys, q), neville(xs, ys, 4, q), kSameCubicTol * ymax) << trial;
+  }
+  for (double q : {-0.3, 0.2, 0.77, 1.5, 2.4})
+    EXPECT_NEAR(lagrange4(x, y, q), 1.0 - 2.0 * q + 0.5 * q * q * q, 1e-12) << q;
   std::vector<double> zi{0, 1, 2, 3, 4, 5, 6}, fi, xq{2.5, 0.2, 5.9}, out;
   for (double v : zi) fi.push_back(std::sin(v));
   interpolate_from_nearest(xq, zi, fi, 4, out);
