@@ -53,7 +53,8 @@ std::vector<ParamSpec> sph_param_specs() {
        "implicit mode: steps one drift Jacobian (and its banded factors) serves while the ions "
        "keep their order; 1 = a fresh Jacobian every step", "sph"},
       {"sph_neville_points", "1", K::Integer, 4, 1, 16,
-       "nearest ions used in the Neville interpolation of v_d at the neutrals", "sph"},
+       "nearest ions through which v_d is interpolated at the neutrals (the polynomial through "
+       "them: Lagrange form for 4, Neville's algorithm otherwise)", "sph"},
       {"sph_placement", "1", K::Choice, 1, 0, 1,
        "initial particles: equal_mass (the paper; the outermost particle sits near 3.4 z_inf "
        "at N = 1000) or sqrt_density (spacing ~ rho^(-1/2), masses of eq. 20, resolves the "
