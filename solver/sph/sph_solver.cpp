@@ -234,12 +234,13 @@ void SphSolver::sort_species() {
   if (sorting_permutation(i_.z, perm_)) i_.permute(perm_, scratch_);
 }
 
-// Boundary ions: boundary_ions_per_side_ particles (4 h deep) beyond the outermost cloud ion
-// on each side, at its own volume 1/n = h/eta (h of the last evaluation, so they move rigidly
+// Boundary ions: boundary_ions_per_side_ particles (4 h deep) beyond the outermost ion on
+// each side, at its own volume 1/n = h/eta (h of the last evaluation, so they move rigidly
 // with it) or, sph_boundary_spacing = edge_pair, at the spacing of the two outermost ions;
-// rebuilt at every evaluation after dropping the old ones and the bared ions. They complete the neighbour sets of the edge ions; their field is set
-// by extrapolate_boundary_field, their drift linearly extrapolated (paper section 3); they
-// never move (the next evaluation rebuilds them).
+// rebuilt at every evaluation after dropping the old ones and the bared ions. They complete
+// the neighbour sets of the edge ions; their field is set by extrapolate_boundary_field,
+// their drift linearly extrapolated (paper section 3); they never move (the next evaluation
+// rebuilds them).
 void SphSolver::rebuild_boundary_ions() {
   std::vector<char>& keep = keep_;
   keep.assign(i_.size(), 0);
@@ -919,10 +920,7 @@ void SphSolver::advance_to(double t_tilde) {
   }
 }
 
-// The unstable-step stop: the ion, its growth and what the step was against the drift's
-// explicit limit. The implicit and rkl2 drifts have no such limit, so there the cause is the
-// hydrodynamic step or the discretisation; next to the edge (within the boundary ions' depth
-// in cloud ions) the edge treatment is named as well (docs/stability.md).
+// Place of a cloud ion: 1 for the outermost cloud ion on its side, 2 for the next, ...
 long SphSolver::cloud_rank_from_edge(long id) const {
   long below = 0, cloud = 0;
   for (size_t k = 0; k < i_.size(); ++k) {
@@ -933,6 +931,10 @@ long SphSolver::cloud_rank_from_edge(long id) const {
   return below > 0 ? std::min(below, cloud - below + 1) : -1;
 }
 
+// The unstable-step stop: the ion, its growth and what the step was against the drift's
+// explicit limit. The implicit and rkl2 drifts have no such limit, so there the cause is the
+// hydrodynamic step or the discretisation; next to the edge (within the boundary ions' depth
+// in cloud ions) the edge treatment is named as well (docs/stability.md).
 std::string SphSolver::oscillation_message() const {
   const long id = oscillation_.ion();
   const long rank = cloud_rank_from_edge(id);
