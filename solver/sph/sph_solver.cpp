@@ -944,7 +944,7 @@ std::string SphSolver::oscillation_message() const {
                : "";
   const bool near_edge = rank > 0 && rank <= long(boundary_ions_per_side_);
   const std::string edge =
-      near_edge ? "; if a lower sph_courant stops too, the edge treatment is the cause "
+      near_edge ? "; next to the edge: if that does not help, the edge treatment "
                   "(sph_edge_ions, sph_boundary_field, sph_boundary_spacing; docs/stability.md)"
                 : "";
   std::string cause;
@@ -952,10 +952,15 @@ std::string SphSolver::oscillation_message() const {
     cause = "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
             " x its explicit limit h^2/2D: use sph_timestep=implicit, rkl2 or diffusion" + place;
   } else if (cfg_.timestep == TimestepMode::Implicit || cfg_.timestep == TimestepMode::Rkl2) {
+    const bool kept_jacobian = cfg_.timestep == TimestepMode::Implicit && cfg_.jacobian_reuse > 1;
     cause = std::string("the drift is ") +
             (cfg_.timestep == TimestepMode::Implicit ? "implicit" : "super-time-stepped") +
             " (no h^2/2D limit), so the hydrodynamic step (sph_courant = " + fmt(cfg_.courant) +
-            ") or the discretisation rings: lower sph_courant" + place + edge;
+            ") or the discretisation rings: lower sph_courant" +
+            (kept_jacobian ? " or take a fresh drift Jacobian every step (sph_jacobian_reuse = 1; "
+                             "now " + std::to_string(cfg_.jacobian_reuse) + ")"
+                           : std::string()) +
+            place + edge;
   } else {
     cause = "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
             fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower sph_courant" +

@@ -416,10 +416,11 @@ TEST(SphLayer, HardCaseWeakFieldRunsStably) {
 }
 
 TEST(SphLayer, UnstableStepNextToTheEdgeNamesTheEdge) {
-  // Edge ions frozen with the envelope field (a known limit, docs/sph.md): the outermost
-  // cloud ion's B rings at t~ = 0.65 (measured; a lower sph_courant stops too). The implicit
-  // drift has no h^2/2D limit, so the stop must not claim the drift kept one, and must place
-  // the ion at the edge and name the edge treatment.
+  // Edge ions frozen with the envelope field (docs/sph.md, known limits): the outermost cloud
+  // ion's B rings at t~ = 0.65 (measured; a lower sph_courant stops too) on a drift Jacobian
+  // kept 8 steps while the ions pile up against the frozen ones. The implicit drift has no
+  // h^2/2D limit, so the stop must not claim the drift kept one; it must place the ion at the
+  // edge, name the edge treatment and offer a fresh Jacobian, with which the run finishes.
   Params p = layer_params(1000);
   p.set("sph_edge_ions", std::string("freeze"));
   const std::string msg = stop_message(p, 1.0504);
@@ -429,6 +430,11 @@ TEST(SphLayer, UnstableStepNextToTheEdgeNamesTheEdge) {
   EXPECT_EQ(msg.find("kept within its limit"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cloud ion 1 from the layer's edge"), std::string::npos) << msg;
   EXPECT_NE(msg.find("edge treatment"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("sph_jacobian_reuse = 1"), std::string::npos) << msg;
+  p.set("sph_jacobian_reuse", 1.0);
+  sph::SphSolver fresh(p);
+  fresh.advance_to(1.0504);
+  EXPECT_EQ(fresh.diagnostics().get("escaped"), 0.0);  // frozen, none left
 }
 
 TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
