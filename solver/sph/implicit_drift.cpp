@@ -17,6 +17,15 @@ inline double* band_row(std::vector<double>& m, long w, long a) {
 inline const double* band_row(const std::vector<double>& m, long w, long a) {
   return m.data() + size_t(a) * size_t(2 * w + 1) + w - a;
 }
+// kernel_gradient_sym(dz, h_a, h_b) from 1/h_a, 1/h_b, with the dimensionless dw/dq of both
+// (q = |dz| / h) for the terms that differentiate it further
+inline double pair_gradient(double dz, double ia, double ib, double& dwa, double& dwb) {
+  double w;
+  kernel_w_dw(std::abs(dz) * ia, w, dwa);
+  kernel_w_dw(std::abs(dz) * ib, w, dwb);
+  const double g = 0.5 * kKernelNorm1D * (dwa * ia * ia + dwb * ib * ib);
+  return dz < 0.0 ? -g : g;
+}
 }  // namespace
 
 void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in) {
@@ -110,11 +119,8 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
   norm_.assign(n_, 0.0);
   mag_.assign(n_, 0.0);
   for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
-    double w, dwa, dwb;
-    kernel_w_dw(std::abs(dz) * inv_h_[a], w, dwa);
-    kernel_w_dw(std::abs(dz) * inv_h_[b], w, dwb);
-    double g = 0.5 * kKernelNorm1D * (dwa * inv_h_[a] * inv_h_[a] + dwb * inv_h_[b] * inv_h_[b]);
-    if (dz < 0.0) g = -g;  // kernel_gradient_sym(dz, h_a, h_b)
+    double dwa, dwb;
+    const double g = pair_gradient(dz, inv_h_[a], inv_h_[b], dwa, dwb);
     const double Va = m[a] / rho_i[a], Vb = m[b] / rho_i[b];
     norm_[a] -= Vb * dz * g;
     norm_[b] -= Va * dz * g;
@@ -185,10 +191,8 @@ void ImplicitDrift::assemble(const ImplicitDriftState& s, const DriftInputs& in)
   for_each_pair(z, h, [&](size_t a, size_t b, double dz) {
     const double ia = inv_h_[a], ib = inv_h_[b], qa = std::abs(dz) * ia, qb = std::abs(dz) * ib;
     const double sgn = dz >= 0.0 ? 1.0 : -1.0;
-    double w_, dwa, dwb;
-    kernel_w_dw(qa, w_, dwa);
-    kernel_w_dw(qb, w_, dwb);
-    const double g = 0.5 * sgn * kKernelNorm1D * (dwa * ia * ia + dwb * ib * ib);
+    double dwa, dwb;
+    const double g = pair_gradient(dz, ia, ib, dwa, dwb);
     const double g2 = 0.5 * kKernelNorm1D * (kernel_d2w(qa) * ia * ia * ia +
                                              kernel_d2w(qb) * ib * ib * ib);
     // d g_ab / d h_x = -(1/2) sgn (2/3) / h_x^3 (2 dw + q d2w)
@@ -288,7 +292,7 @@ bool ImplicitDrift::step(const ImplicitDriftState& s, const DriftInputs& in, dou
   // J of an earlier step (same ions, same order) serves up to `reuse` steps, and its factors
   // too while c I - dt J is that factorisation's matrix up to a factor: the step then runs
   // with J~ = kappa J, kappa = c dt_f / (c_f dt), in both of its places (consistent for any J)
-  if (reuse <= 1 || !factored_ || n != n_ || uses_ >= reuse) {
+  if (will_assemble(n, reuse)) {
     assemble(s, in);
     if (!factor(c, dt)) return false;
     uses_ = 0;

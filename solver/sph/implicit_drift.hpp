@@ -77,6 +77,10 @@ class ImplicitDrift {
             const std::vector<double>& dz_prev, std::vector<double>& dz, int reuse = 1,
             const std::vector<std::uint8_t>* history = nullptr);
   void invalidate();  // the next step assembles J afresh
+  // whether the next step(..., reuse) on n ions assembles J (and so reads the state's maps)
+  bool will_assemble(size_t n, int reuse) const {
+    return reuse <= 1 || !factored_ || n != n_ || uses_ >= reuse;
+  }
   // the kept J and its factorisation's c, dt and age, for a bit-identical restart (empty:
   // none kept); restore() refactors and returns false on a malformed array
   std::vector<double> saved() const;

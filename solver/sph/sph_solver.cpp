@@ -265,13 +265,19 @@ SphSolver::BoundaryRule SphSolver::boundary_rule(size_t k) const {
   const size_t nb = boundary_ions_per_side_, lo = nb, hi = i_.size() - nb - 1;
   BoundaryRule r;
   r.edge = k < lo ? lo : hi;
-  r.inner = k < lo ? lo + 1 : hi - 1;
   r.j = k < lo ? double(lo - k) : double(k - hi);
-  // edge_pair: a close pair at the edge packs the boundary ions, raising the edge ion's n and
-  // B, which drives it out faster the closer the pair (a runaway at N = 16000, stability.md)
-  r.follows_pair = cfg_.boundary_pair_spacing;
-  r.spacing = r.follows_pair ? i_.z[r.edge] - i_.z[r.inner]
-                             : (k < lo ? -1.0 : 1.0) * i_.h[r.edge] / cfg_.eta;
+  const long edge = long(r.edge);
+  if (cfg_.boundary_pair_spacing) {
+    // edge_pair: a close pair at the edge packs the boundary ions, raising the edge ion's n
+    // and B, which drives it out faster the closer the pair (a runaway at N = 16000,
+    // stability.md)
+    const size_t inner = k < lo ? lo + 1 : hi - 1;
+    r.spacing = i_.z[r.edge] - i_.z[inner];
+    r.position = {{edge, long(inner)}, {1.0 + r.j, -r.j}};
+  } else {  // edge_volume: rigidly with the edge ion (its h held)
+    r.spacing = (k < lo ? -1.0 : 1.0) * i_.h[r.edge] / cfg_.eta;
+    r.position = {{edge, edge}, {1.0, 0.0}};
+  }
   r.envelope = cfg_.boundary_field == SphConfig::BoundaryField::Envelope;
   const double rho_edge = i_.rho_n[r.edge];
   r.field_scale = r.envelope ? 0.0
@@ -591,23 +597,24 @@ void SphSolver::drift_ions_implicit(double dt) {
   const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0 &&
                     dt <= kMaxStepRatio * dt_prev_;
   const DriftInputs din = drift_inputs();
-  // the field's response: cloud and envelope ions their own Phi n; boundary ions as they are
-  // built (boundary_rule): positions z_edge + j (z_edge - z_inner), field the edge ion's
-  // times field_scale (envelope mode: from rho_n alone, no response)
-  implicit_source_.resize(n);
-  implicit_factor_.resize(n);
-  implicit_position_.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    implicit_source_[k] = long(k);
-    implicit_factor_[k] = i_.flux[k];
-    implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
-    if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
-    const BoundaryRule r = boundary_rule(k);
-    implicit_position_[k] = r.follows_pair
-                                ? PositionMap{{long(r.edge), long(r.inner)}, {1.0 + r.j, -r.j}}
-                                : PositionMap{{long(r.edge), long(r.edge)}, {1.0, 0.0}};
-    implicit_source_[k] = long(r.edge);
-    implicit_factor_[k] = i_.flux[r.edge] * r.field_scale;
+  // the field's and the positions' response, read only when J is assembled: cloud and
+  // envelope ions their own Phi n and displacement; boundary ions as they are built
+  // (boundary_rule): its position map, the edge ion's field times field_scale (envelope
+  // mode: from rho_n alone, no response)
+  if (implicit_.will_assemble(n, cfg_.jacobian_reuse)) {
+    implicit_source_.resize(n);
+    implicit_factor_.resize(n);
+    implicit_position_.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      implicit_source_[k] = long(k);
+      implicit_factor_[k] = i_.flux[k];
+      implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
+      if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
+      const BoundaryRule r = boundary_rule(k);
+      implicit_position_[k] = r.position;
+      implicit_source_[k] = long(r.edge);
+      implicit_factor_[k] = i_.flux[r.edge] * r.field_scale;
+    }
   }
   ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
                         &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};
@@ -784,9 +791,9 @@ double SphSolver::step(double dt_max) {
     compute_state();
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
   } else if (cfg_.timestep == TimestepMode::Implicit) {
-    // kick-drift-kick neutrals; the ions by linearised backward Euler (implicit_drift.hpp):
-    // (I - dt J) dz = carry + dt v_d, the carry by the neutral velocity at the ions (AB2 as
-    // in the rkl2 mode), J the stiff part of dv_d/dz at the step's start
+    // kick-drift-kick neutrals; the ions by SBDF2 with the drift's Jacobian J implicit
+    // (drift_ions_implicit, implicit_drift.hpp; backward Euler where there is no history),
+    // eq. (26)'s carry by the neutral velocity at the ions in the explicit part
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
     if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start

@@ -168,13 +168,14 @@ class SphSolver final : public Solver {
   void extrapolate_boundary_field();
   // How boundary ion k is built, for rebuild_boundary_ions, extrapolate_boundary_field and
   // the implicit drift's Jacobian alike: z_k = z_edge + j spacing, spacing = z_edge - z_inner
-  // (edge_pair) or +-h_edge / eta held (edge_volume), and B_k = field_scale B_edge (envelope
-  // mode: B_k from rho_n at z_k alone, field_scale 0)
+  // (edge_pair) or +-h_edge / eta held (edge_volume), so dz_k follows `position` (the map of
+  // those displacements); B_k = field_scale B_edge (envelope mode: B_k from rho_n at z_k
+  // alone, field_scale 0)
   struct BoundaryRule {
-    size_t edge = 0, inner = 0;
+    size_t edge = 0;
     double j = 0.0;
-    bool follows_pair = false;  // the spacing moves with z_inner (edge_pair)
-    double spacing = 0.0;       // signed, outward
+    double spacing = 0.0;   // signed, outward
+    PositionMap position{};  // dz_k in the displacements of the edge ions
     bool envelope = false;
     double field_scale = 0.0;
   };
