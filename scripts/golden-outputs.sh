@@ -5,6 +5,7 @@
 # dataset) and the provenance attributes are left out; everything else is compared as bytes.
 # Usage: scripts/golden-outputs.sh BUILD_DIR OUT_DIR   then   diff -r OUT_A OUT_B
 set -euo pipefail
+command -v h5dump >/dev/null || { echo "needs h5dump (Debian hdf5-tools)" >&2; exit 2; }
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$(cd "$1" && pwd)/adlayer"
 out="$2"
@@ -48,14 +49,16 @@ cmp -s "$out/restart/direct.csv" "$out/restart/restarted.csv" || echo "restart d
 
 # reduce HDF5 to its datasets' values; drop binary/volatile files
 find "$out" -name '*.h5' | while read -r f; do
-  h5dump -H "$f" | grep -E '^\s*DATASET "' | sed -E 's/.*DATASET "([^"]*)".*/\1/' > /dev/null || true
-  h5dump -d / -p "$f" >/dev/null 2>&1 || true
-  h5ls -r "$f" | awk '$2 == "Dataset" {print $1}' | while read -r d; do
+  h5ls -r "$f" | awk '$2 == "Dataset" && $1 !~ /wall_s$/ {print $1}' | while read -r d; do
     echo "== $d"; h5dump -d "$d" -y -w 0 "$f" | sed -n '/DATA {/,/}/p'
   done > "$f.data.txt"
   rm -f "$f"
 done
 find "$out" \( -name '*.png' -o -name '*.mp4' \) -exec sh -c 'sha256sum "$1" | cut -d" " -f1 > "$1.sha"; rm "$1"' _ {} \;
-# wall times in stdout are volatile
+# wall times are volatile: the wall_s column of the summaries, times in stdout
+find "$out" -name '*_summary.csv' | while read -r f; do
+  awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i}
+           {out = ""; for (i = 1; i <= NF; i++) if (i != w) out = out (out == "" ? "" : ",") $i; print out}' "$f" > "$f.tmp" && mv "$f.tmp" "$f"
+done
 find "$out" -name 'stdout.txt' -exec sed -i -E 's/[0-9.]+ ?(ms|s)\b/<time>/g' {} \;
 echo "golden outputs in $out"
