@@ -10,19 +10,19 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(PkgConfig REQUIRED)
-find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 
 # --- solver/: physics only, no graphics --------------------------------------
-# adl_core: units, parameters, norms, io, physics, finite differences.
+# adl_core: units, parameters, norms, numerics, io, physics, finite differences.
 # adl_sph, adl_grid: the two dynamic solvers, each its own library.
 # adl_solver: all of them.
 file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
+     ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/numerics/*.cpp
+     ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
      ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp)
 add_library(adl_core STATIC ${ADL_CORE_SOURCES})
 target_include_directories(adl_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(adl_core PUBLIC Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5)
+target_link_libraries(adl_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5)
 target_compile_definitions(adl_core PUBLIC ADL_VERSION="${PROJECT_VERSION}")
 add_library(adl_solver INTERFACE)
 target_link_libraries(adl_solver INTERFACE adl_core)

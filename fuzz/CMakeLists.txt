@@ -5,10 +5,10 @@ project(adlayer_fuzz C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(ADL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(PkgConfig REQUIRED)
-find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
-file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/physics/*.cpp
+file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/numerics/*.cpp
+     ${ADL_ROOT}/solver/physics/*.cpp
      ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp ${ADL_ROOT}/solver/grid/*.cpp
      ${ADL_ROOT}/solver/sph/*.cpp)
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -18,4 +18,4 @@ target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
 target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz")
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_console PRIVATE ${flags})
-target_link_libraries(fuzz_console PRIVATE Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA)
+target_link_libraries(fuzz_console PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA)

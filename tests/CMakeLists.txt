@@ -25,6 +25,9 @@ if(TARGET adl_render)
   adl_add_tests(render "adl_core;adl_render")
 endif()
 adl_add_tests(app adl_solver)
+# Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)
 
 # libFuzzer smoke run of the console/scene input (needs clang++; skipped without it).
 find_program(ADL_CLANGXX NAMES clang++ clang++-14)

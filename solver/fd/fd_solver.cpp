@@ -5,8 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/numerics/grid_map.hpp"
+#include "solver/numerics/tridiagonal.hpp"
 #include "solver/physics/layer.hpp"
-#include "solver/step_schedule.hpp"
+#include "solver/numerics/step_schedule.hpp"
 
 namespace adl {
 namespace {
@@ -14,56 +16,6 @@ constexpr double kNewtonTol = 1e-13;     // relative update of Phi
 constexpr int kNewtonMaxIter = 30;
 constexpr int kMaxHalvings = 40;
 }  // namespace
-
-// Thomas algorithm (no pivoting; the Jacobian of the implicit diffusion step is
-// diagonally dominant). Eigen has no banded LU; its SparseLU (natural ordering,
-// pattern analysed once) on this tridiagonal system was about 5x slower per time
-// step at 1000 points (0.52 ms against 0.10 ms, docs/benchmarks.md).
-void solve_tridiagonal(const std::vector<double>& lower, const std::vector<double>& diag,
-                       const std::vector<double>& upper, std::vector<double>& rhs,
-                       std::vector<double>& work) {
-  const size_t n = diag.size();
-  double beta = diag[0];
-  rhs[0] /= beta;
-  for (size_t i = 1; i < n; ++i) {
-    work[i] = upper[i - 1] / beta;
-    beta = diag[i] - lower[i] * work[i];
-    rhs[i] = (rhs[i] - lower[i] * rhs[i - 1]) / beta;
-  }
-  for (size_t i = n - 1; i-- > 0;) rhs[i] -= work[i + 1] * rhs[i + 1];
-}
-
-namespace {
-double log_cosh(double u) {
-  const double a = std::abs(u);
-  return a + std::log1p(std::exp(-2.0 * a)) - std::log(2.0);
-}
-}  // namespace
-
-GridMap::GridMap(double x_max) {
-  x_max_ = x_max;
-  if (x_max <= kFineEdge) {  // all fine: uniform
-    A_ = x_max, r_ = 1.0;
-    return;
-  }
-  A_ = kFineEdge / kFineFraction;
-  const double G = 0.5 + 0.5 * kBlendWidth *
-                             (log_cosh((1.0 - kFineFraction) / kBlendWidth) -
-                              log_cosh(kFineFraction / kBlendWidth));
-  r_ = 1.0 + (x_max / A_ - 1.0) / G;
-  if (r_ < 1.0) A_ = x_max, r_ = 1.0;
-}
-
-double GridMap::x(double xi) const {
-  if (r_ == 1.0) return A_ * xi;
-  const double w = kBlendWidth, f = kFineFraction;
-  return A_ * (xi + (r_ - 1.0) * (0.5 * xi + 0.5 * w * (log_cosh((xi - f) / w) - log_cosh(f / w))));
-}
-
-double GridMap::dx_dxi(double xi) const {
-  if (r_ == 1.0) return A_;
-  return A_ * (1.0 + (r_ - 1.0) * 0.5 * (1.0 + std::tanh((xi - kFineFraction) / kBlendWidth)));
-}
 
 FdConfig FdConfig::from(const Params& p) {
   FdConfig c;

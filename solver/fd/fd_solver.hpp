@@ -8,7 +8,7 @@
 // Phi = B/rho (conservative), fluxes second order on a grid in x = z0/z_inf
 // (initial height, s = tanh x), which resolves the surface layers where rho
 // and B vanish; x(xi) is a smooth map of a uniform xi: uniform to x = 6,
-// then smoothly coarser out to fd_zmax (see GridMap), variable-step BDF2 in time, Newton with a
+// then smoothly coarser out to fd_zmax (numerics/grid_map.hpp), variable-step BDF2 in time, Newton with a
 // tridiagonal Jacobian (Thomas algorithm). The surface s = 1 is a node with
 // B = 0: with eps = 0 flux leaves through it, with eps > 0 the coefficient
 // vanishes there and the flux is conserved.
@@ -19,23 +19,6 @@
 
 namespace adl {
 
-// Smooth stretching x(xi), xi in [0, 1]: spacing A for the first kFineFraction of the
-// points (out to x ~ kFineEdge, where the diffusion barrier of the eps' term sits for the
-// paper's case), r A beyond, blended by a tanh of width kBlendWidth (closed form).
-class GridMap {
- public:
-  static constexpr double kFineEdge = 6.0;
-  static constexpr double kFineFraction = 0.8;
-  static constexpr double kBlendWidth = 0.03;
-  explicit GridMap(double x_max);
-  double x(double xi) const;
-  double dx_dxi(double xi) const;
-  double ratio() const { return r_; }
-
- private:
-  double x_max_, A_, r_;
-};
-
 struct FdConfig {
   double alpha0 = 1.0;
   double eps = 0.0;          // eps~ of eq. (15)
@@ -44,12 +27,6 @@ struct FdConfig {
   double dt_max = 0.02;      // largest time step, t~
   static FdConfig from(const Params& p);
 };
-
-// Solves the tridiagonal system (lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i])
-// in place; work is scratch of the same size.
-void solve_tridiagonal(const std::vector<double>& lower, const std::vector<double>& diag,
-                       const std::vector<double>& upper, std::vector<double>& rhs,
-                       std::vector<double>& work);
 
 class FdSolver final : public Solver {
  public:

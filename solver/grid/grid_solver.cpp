@@ -1,5 +1,5 @@
 #include "solver/grid/grid_solver.hpp"
-#include "solver/step_schedule.hpp"
+#include "solver/numerics/step_schedule.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/fd/fd_solver.hpp"
+#include "solver/numerics/grid_map.hpp"
 #include "solver/physics/layer.hpp"
 
 namespace adl {

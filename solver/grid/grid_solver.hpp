@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/banded_lu.hpp"
+#include "solver/numerics/banded_lu.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"
 

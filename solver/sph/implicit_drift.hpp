@@ -18,11 +18,11 @@
 // (tests/sph/test_sph_implicit.cpp). What is left out (dV_b through eq. 22, d rho_n/dz)
 // varies on the layer's scale inside the cloud, not at the neutral edge.
 // J is banded (the ions are sorted; half-width = two kernel supports in ion indices), so
-// c I - dt J is factored by banded LU (solver/banded_lu.hpp), O(N w^2).
+// c I - dt J is factored by banded LU (solver/numerics/banded_lu.hpp), O(N w^2).
 #include <cstdint>
 #include <vector>
 
-#include "solver/banded_lu.hpp"
+#include "solver/numerics/banded_lu.hpp"
 #include "solver/sph/ions.hpp"
 
 namespace adl::sph {

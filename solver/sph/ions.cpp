@@ -104,40 +104,6 @@ void drift_velocity(const std::vector<double>& z, const std::vector<double>& h,
   }
 }
 
-double neville(const double* x, const double* y, int n, double xq) {
-  if (n < 1 || n > 16) throw std::invalid_argument("neville: 1..16 points");
-  double c[16], d[16];
-  int ns = 0;
-  double dif = std::abs(xq - x[0]);
-  for (int i = 0; i < n; ++i) {
-    const double dift = std::abs(xq - x[i]);
-    if (dift < dif) ns = i, dif = dift;
-    c[i] = d[i] = y[i];
-  }
-  double result = y[ns--];  // start at the nearest point
-  for (int m = 1; m < n; ++m) {
-    for (int i = 0; i < n - m; ++i) {
-      const double ho = x[i] - xq, hp = x[i + m] - xq;
-      const double den = ho - hp;
-      if (den == 0.0) throw std::invalid_argument("neville: two points at the same position");
-      const double w = (c[i + 1] - d[i]) / den;
-      d[i] = hp * w;
-      c[i] = ho * w;
-    }
-    // take the correction that keeps the path through the table closest to xq
-    result += (2 * (ns + 1) < (n - m)) ? c[ns + 1] : d[ns--];
-  }
-  return result;
-}
-
-double lagrange4(const double* x, const double* y, double xq) {
-  const double d0 = xq - x[0], d1 = xq - x[1], d2 = xq - x[2], d3 = xq - x[3];
-  const double x01 = x[0] - x[1], x02 = x[0] - x[2], x03 = x[0] - x[3];
-  const double x12 = x[1] - x[2], x13 = x[1] - x[3], x23 = x[2] - x[3];
-  return y[0] * (d1 * d2 * d3) / (x01 * x02 * x03) - y[1] * (d0 * d2 * d3) / (x01 * x12 * x13) +
-         y[2] * (d0 * d1 * d3) / (x02 * x12 * x23) - y[3] * (d0 * d1 * d2) / (x03 * x13 * x23);
-}
-
 void interpolate_from_nearest(const std::vector<double>& x, const std::vector<double>& z,
                               const std::vector<double>& f, int points,
                               std::vector<double>& out) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "solver/numerics/interpolation.hpp"
 #include "solver/sph/forces.hpp"
 
 namespace adl::sph {
@@ -68,16 +69,6 @@ void drift_velocity(const std::vector<double>& z, const std::vector<double>& h,
                     const std::vector<double>& B, const std::vector<double>& v,
                     const std::vector<double>& rho_n, const DriftInputs& in,
                     std::vector<double>& vd);
-
-// Neville's algorithm (Press et al. 1992, sec. 3.1): the polynomial through (x_k, y_k),
-// k < n, at xq, starting from the y of the nearest point and adding corrections of
-// decreasing size. n <= 16.
-double neville(const double* x, const double* y, int n, double xq);
-
-// The cubic through four points (x_k, y_k) at xq in Lagrange form: the same polynomial as
-// neville(x, y, 4, xq), with four independent divisions instead of a chain of six (the
-// interpolation of v_d at the neutrals was 11 % of a run). The x_k distinct.
-double lagrange4(const double* x, const double* y, double xq);
 
 // Value of an ion field at the neutral positions: the polynomial through the `points` ions
 // nearest to each neutral (z_ions sorted): lagrange4 for 4 points, Neville otherwise.

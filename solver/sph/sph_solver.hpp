@@ -16,7 +16,7 @@
 
 #include "solver/params.hpp"
 #include "solver/physics/thermal.hpp"
-#include "solver/physics/rkl2.hpp"
+#include "solver/numerics/rkl2.hpp"
 #include "solver/sph/implicit_drift.hpp"
 #include "solver/solver.hpp"
 #include "solver/sph/integrator.hpp"

@@ -15,7 +15,7 @@
 namespace adl::sph {
 
 //  - rkl2: the step is set by h/|v|, h/a and h/c_ms only; the ambipolar drift of the ions is
-//    advanced over it by RKL2 super-time-stepping (solver/physics/rkl2.hpp) in
+//    advanced over it by RKL2 super-time-stepping (solver/numerics/rkl2.hpp) in
 //    s ~ sqrt(4 dt / dt_diff) stages, dt_diff = C h^2/(2D) (SphSolver::step).
 //  - courant: eq. (27) without the ion Alfven term and WITHOUT the diffusion limit (h/|v|,
 //    h/a, h/c_ms only), the explicit drift then steps past h^2/(2D): the hard case of issue 7

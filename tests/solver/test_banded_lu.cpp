@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "solver/banded_lu.hpp"
+#include "solver/numerics/banded_lu.hpp"
 
 using namespace adl;
 

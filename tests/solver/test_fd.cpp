@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/fd/fd_solver.hpp"
+#include "solver/numerics/tridiagonal.hpp"
 #include "solver/norms.hpp"
 #include "solver/physics/layer.hpp"
 

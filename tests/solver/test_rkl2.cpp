@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "solver/physics/rkl2.hpp"
+#include "solver/numerics/rkl2.hpp"
 
 using namespace adl;
 

@@ -14,6 +14,8 @@
 #include "solver/sph/neighbours.hpp"
 
 using namespace adl::sph;
+using adl::lagrange4;
+using adl::neville;
 
 namespace {
 constexpr double kQuadratureTol = 1e-10;  // midpoint rule with 2e5 points on a C^2 kernel

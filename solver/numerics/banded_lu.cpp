@@ -1,4 +1,4 @@
-#include "solver/banded_lu.hpp"
+#include "solver/numerics/banded_lu.hpp"
 
 #include <algorithm>
 #include <cmath>
