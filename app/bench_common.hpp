@@ -18,6 +18,7 @@
 #include "app/run.hpp"
 #include "solver/norms.hpp"
 #include "solver/params.hpp"
+#include "solver/physics/layer.hpp"
 #include "solver/solver.hpp"
 
 namespace adl::app::bench {
@@ -222,10 +223,7 @@ inline std::string table_cell(std::string s, size_t max_len = 220) {
 }
 
 // z_inf in tilde units for the parameters (1 + alpha0 in Shu's units).
-inline double z_inf_tilde(const Params& p) {
-  const TildeUnits u = p.tilde_units();
-  return u.z_inf / u.length;
-}
+inline double z_inf_tilde(const Params& p) { return layer::z_inf_tilde(p.real("alpha0")); }
 
 inline void write_text(const std::string& path, const std::string& text) {
   FILE* f = std::fopen(path.c_str(), "w");

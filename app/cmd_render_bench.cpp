@@ -16,6 +16,7 @@
 #include "render/frame.hpp"
 #include "render/output.hpp"
 #include "solver/fd/fd_solver.hpp"
+#include "solver/physics/layer.hpp"
 
 namespace {
 using namespace adl;
@@ -38,7 +39,7 @@ double seconds_since(Clock::time_point t0) {
 render::FrameData bench_frame(const Params& params, const Profile& initial, const Profile& now,
                               const Diagnostics& d, size_t particles, double phase) {
   const app::PlotUnits units{false, params.tilde_units()};
-  const double alpha0 = params.real("alpha0"), z_inf = 1 + alpha0;
+  const double alpha0 = params.real("alpha0"), z_inf = layer::z_inf_tilde(alpha0);
   render::FrameData f;
   f.title = "render-bench";
   f.panels = app::profile_panels({{"fd", &now, render::palette::blue},

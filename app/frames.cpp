@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "solver/norms.hpp"
+#include "solver/physics/cloud.hpp"
 #include "solver/physics/layer.hpp"
 
 namespace adl::app {
@@ -73,7 +74,7 @@ Panel empty_panel(const PlotUnits& units, const std::string& y_title, double z_m
 
 std::vector<Panel> profile_panels(const std::vector<ProfileCurve>& curves, const PlotUnits& units,
                                   double alpha0, const ProfilePanels& options) {
-  const double z_inf = 1.0 + alpha0;  // tilde units
+  const double z_inf = layer::z_inf_tilde(alpha0);
   const double z_max = units.z(options.z_max_zinf * z_inf);
   const double edge = units.z(options.cloud_edge_zinf * z_inf);
   Panel B = empty_panel(units, units.B_title(), z_max, edge);
@@ -186,7 +187,9 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
   render::FrameData f;
   f.title = "adlayer " + solver + "    t̃ = " + short_number(now.t_tilde) + "   (" +
             short_number(now.t_tilde * u.time / si::yr) + " yr)";
-  f.panels = profile_panels(curves, units, params.real("alpha0"));
+  ProfilePanels panel_options;
+  panel_options.cloud_edge_zinf = layer::cloud_edge_zinf(params);
+  f.panels = profile_panels(curves, units, params.real("alpha0"), panel_options);
   f.hud_title = solver + " state";
   f.hud = hud_lines(now.t_tilde, d, first, params);
   f.log = log;
@@ -197,9 +200,9 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
 render::FrameData paper_fig1(const Params& params) {
   const TildeUnits u = params.tilde_units();
   const LayerCase c = params.layer_case();
-  const double alpha0 = c.alpha0, z_inf = 1.0 + alpha0;
+  const double alpha0 = c.alpha0, z_inf = layer::z_inf_tilde(alpha0);
   const PlotUnits units{true, u};
-  const double z_max = 7.0 * z_inf, edge = 4.5 * z_inf;
+  const double z_max = 7.0 * z_inf, edge = layer::cloud_edge_tilde(params);
   auto panel = [&](const std::string& title, const std::string& y_title, bool log) {
     Panel p;
     p.title = title;
@@ -226,7 +229,7 @@ render::FrameData paper_fig1(const Params& params) {
     const double rho_si = layer::initial_rho(z, alpha0) * u.density;
     const double x = units.z(z);
     n.x.push_back(x), n.y.push_back(rho_si);
-    i.x.push_back(x), i.y.push_back(ion_density_si(rho_si, c.ion_c, c.ion_c_prime));
+    i.x.push_back(x), i.y.push_back(layer::ion_density(rho_si, c.ion_c, c.ion_c_prime));
     d.x.push_back(x), d.y.push_back(units.vd(layer::initial_vd(z, alpha0, u.eps_tilde)));
   }
   neutral.series = {n};

@@ -43,7 +43,7 @@ struct ProfileCurve {
 
 struct ProfilePanels {
   double z_max_zinf = 6.0;       // x axis from 0 to this many z_inf (initial scale height)
-  double cloud_edge_zinf = 4.5;  // shaded beyond (the paper's cloud extent, Fig. 1)
+  double cloud_edge_zinf = 4.5;  // shaded beyond: the run's layer::cloud_edge_zinf (paper: 4.5)
   bool log_rho = true;
 };
 

@@ -9,15 +9,16 @@
 #ifdef ADL_HAVE_RENDER
 #include "app/frames.hpp"
 #include "solver/norms.hpp"
+#include "solver/physics/cloud.hpp"
 #endif
 
 namespace adl::app {
 
 #ifdef ADL_HAVE_RENDER
 namespace {
-std::string error_line(const Profile& now, const Profile& ref, double alpha0) {
+std::string error_line(const Profile& now, const Profile& ref, const Params& params) {
   NormWindow w;
-  w.z_max = 4.5 * (1.0 + alpha0);
+  w.z_max = layer::cloud_edge_tilde(params);
   const ErrorNorms n = error_norms(now.z, now.B, ref.z, ref.B, w);
   return "L_1 " + short_number(n.L1, 3) + "  L_{1,rel} " + short_number(n.L1_rel, 3) + "  L_∞ " +
          short_number(n.Linf, 3);
@@ -61,17 +62,17 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
             short_number(now.t_tilde * u.time / si::yr) + " yr)   N = " +
             std::to_string(params.integer("sph_particles"));
   ProfilePanels panel_options;  // "out of cloud" beyond the run's own cloud edge
-  panel_options.cloud_edge_zinf = params.real("sph_cloud_edge");
+  panel_options.cloud_edge_zinf = layer::cloud_edge_zinf(params);
   panel_options.z_max_zinf = panel_options.cloud_edge_zinf + 1.5;  // 6 z_inf by default
   f.panels = profile_panels(curves, units, params.real("alpha0"), panel_options);
   if (auto p = temperature_panel(now, "sph ions", units, f.panels)) f.panels.push_back(*p);
   const double z_scale = units.z(1.0);
-  const double z_inf = 1.0 + params.real("alpha0");
+  const double z_inf = layer::z_inf_tilde(params.real("alpha0"));
   f.particles.title = "particles";
   f.particles.x.title = units.z_title();
-  const double zmax = (params.real("sph_cloud_edge") + 1.0) * z_inf * z_scale;
+  const double zmax = (layer::cloud_edge_zinf(params) + 1.0) * z_inf * z_scale;
   f.particles.x.min = -zmax, f.particles.x.max = zmax;
-  const double edge = params.real("sph_cloud_edge") * z_inf * z_scale;
+  const double edge = layer::cloud_edge_tilde(params) * z_scale;
   f.particles.shaded = {{-zmax, -edge}, {edge, zmax}};
   render::ParticleRow ions = particle_row(s.ion_table(), "ions", render::palette::vermillion, z_scale);
   if (ion_trails) ion_trails->update(ions);
@@ -89,7 +90,7 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
   // The live error first, where it cannot be cut off.
   size_t at = std::min<size_t>(1, f.hud.size());
   for (const auto& [name, ref] : references)
-    f.hud.insert(f.hud.begin() + long(at++), {"B vs " + name, error_line(now, ref, params.real("alpha0"))});
+    f.hud.insert(f.hud.begin() + long(at++), {"B vs " + name, error_line(now, ref, params)});
   f.log = log;
   return f;
 }
@@ -108,7 +109,7 @@ render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Pro
     s.color = c;
     s.width = style == render::SeriesStyle::Points ? 2.5f : 2.0f;
     for (size_t k = 0; k < pr.size(); ++k)
-      if (pr.z[k] <= 4.5 * (1.0 + params.real("alpha0"))) {
+      if (pr.z[k] <= layer::cloud_edge_tilde(params)) {
         s.x.push_back(units.z(pr.z[k]));
         s.y.push_back(units.B(pr.B[k]));
       }
@@ -119,7 +120,7 @@ render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Pro
               series(fd1, render::SeriesStyle::Dashed, render::palette::black, "fd  t = " + t1),
               series(sph0, render::SeriesStyle::Points, render::palette::blue, "sph  t = 0"),
               series(sph1, render::SeriesStyle::Points, render::palette::vermillion, "sph  t = " + t1)};
-  p.notes = {"B vs fd at t = " + t1 + ":", error_line(sph1, fd1, params.real("alpha0"))};
+  p.notes = {"B vs fd at t = " + t1 + ":", error_line(sph1, fd1, params)};
   double top = 0.0;
   for (const auto& sr : p.series)
     for (double y : sr.y) top = std::max(top, y);
@@ -186,7 +187,7 @@ render::FrameData RunPictures::build(Run& run) {
   size_t at = std::min<size_t>(1, f.hud.size());
   for (size_t i = 0; i < refs.size(); ++i)
     f.hud.insert(f.hud.begin() + long(at++), {"B vs " + run.references()[i]->name(),
-                                              error_line(now, refs[i], run.params().real("alpha0"))});
+                                              error_line(now, refs[i], run.params())});
   return f;
 }
 

@@ -1,5 +1,7 @@
 #include "solver/units.hpp"
 
+#include "solver/physics/layer.hpp"
+
 namespace adl {
 
 CodeUnits CodeUnits::from(double length_m, double time_s) {
@@ -28,7 +30,7 @@ TildeUnits TildeUnits::from(const LayerCase& c) {
   u.velocity = u.length / u.time;
   u.eps_tilde = std::pow(c.a, 5) * c.ion_c_prime /
                 (std::pow(two_pi_G, 2.5) * std::pow(u.sigma_inf, 5));
-  u.z_inf = c.a * std::sqrt((1.0 + c.alpha0) / (two_pi_G * c.rho0));
+  u.z_inf = layer::z_inf(c.a, c.rho0, c.alpha0, si::G);
   u.dyn_time = c.a / (two_pi_G * u.sigma_inf);
   return u;
 }

@@ -58,9 +58,4 @@ struct TildeUnits {
   static TildeUnits from(const LayerCase& c);
 };
 
-// Ion density law, eq. (2) (SI): rho_i = C (rho^{1/2} + C' rho^{-2}).
-inline double ion_density_si(double rho, double C, double C_prime) {
-  return C * (std::sqrt(rho) + C_prime / (rho * rho));
-}
-
 }  // namespace adl

@@ -29,7 +29,7 @@ FdConfig FdConfig::from(const Params& p) {
 
 FdSolver::FdSolver(const FdConfig& cfg) : cfg_(cfg), n_(static_cast<size_t>(cfg.points)) {
   if (n_ < 4) throw std::invalid_argument("fd: need at least 4 grid points");
-  const double zinf = 1.0 + cfg_.alpha0;  // z_inf in tilde units
+  const double zinf = layer::z_inf_tilde(cfg_.alpha0);
   const GridMap map(cfg_.zmax_zinf);
   dxi_ = 1.0 / double(n_ - 1);
   x_.resize(n_);

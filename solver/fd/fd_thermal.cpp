@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solver/physics/cloud.hpp"
+
 namespace adl {
 
 FdThermalSolver::FdThermalSolver(const Params& params)
@@ -18,7 +20,7 @@ FdThermalSolver::FdThermalSolver(const Params& params)
 }
 
 double FdThermalSolver::ad_heating(double rho, double vd) const {
-  const double rho_i = ion_density_si(rho, params_.real("ion_c"), params_.real("ion_c_prime"));
+  const double rho_i = layer::ion_density(rho, params_.real("ion_c"), params_.real("ion_c_prime"));
   return thermal::ad_heating_si(params_.real("gamma_ad"), rho_i, rho, vd);
 }
 
@@ -29,9 +31,9 @@ FdThermalSolver::PointRates FdThermalSolver::point_rates(double rho, double T, d
   // Perturbation along the isobar at a fixed magnetic force f = gamma rho_i rho v_d:
   // Gamma_AD = f^2 / (gamma rho_i rho), so Gamma_AD / rho ~ rho^{-5/2} (physics.md).
   const double C = params_.real("ion_c"), Cp = params_.real("ion_c_prime");
-  const double base = ion_density_si(rho, C, Cp) * rho;
+  const double base = layer::ion_density(rho, C, Cp) * rho;
   auto omega = [&](double r, double t) {
-    return thermal::net_cooling_per_mass(r, t, ad * base / (ion_density_si(r, C, Cp) * r), cfg_);
+    return thermal::net_cooling_per_mass(r, t, ad * base / (layer::ion_density(r, C, Cp) * r), cfg_);
   };
   pr.criterion = thermal::isobaric_criterion(omega, rho, T);
   pr.growth_time_s = thermal::isobaric_growth_time(omega, rho, T, cfg_.specific_heat_p());
@@ -84,7 +86,7 @@ Diagnostics FdThermalSolver::diagnostics() const {
   for (size_t i = 0; i < T.size(); ++i) {
     T_min = std::min(T_min, T[i]);
     T_max = std::max(T_max, T[i]);
-    if (unstable[i] > 0.5 && p.z[i] <= 4.5 * (1.0 + params_.real("alpha0"))) {
+    if (unstable[i] > 0.5 && p.z[i] <= layer::cloud_edge_tilde(params_)) {
       ++count;
       if (first_unstable_z < 0) first_unstable_z = p.z[i];
     }

@@ -49,7 +49,7 @@ GridSolver::GridSolver(const GridConfig& cfg) : cfg_(cfg), n_(size_t(std::max(cf
   if (!(cfg_.time_ratio > 0.0)) throw std::invalid_argument("grid: time ratio must be > 0");
   if (!(cfg_.dt_max > 0.0)) throw std::invalid_argument("grid: dt_max must be > 0");
   r2_ = cfg_.time_ratio * cfg_.time_ratio;
-  const double zinf = 1.0 + cfg_.alpha0;
+  const double zinf = layer::z_inf_tilde(cfg_.alpha0);
   const bool surface = cfg_.edge == GridEdge::Surface;
   // Nodes x_i = z0/z_inf: the quasi-static solver's map (Surface, last node at zmax, edge
   // at s = 1) or the same map ending at the edge node (Truncated, uniform for x_edge <= 6).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/params.hpp"
+#include "solver/physics/layer.hpp"
 #include "solver/units.hpp"
 
 using namespace adl;
@@ -48,7 +49,7 @@ TEST(TildeUnits, ShuUnitsOfThePaperCase) {
 TEST(DerivedFacts, CostTableOfPhysicsMd) {
   const LayerCase c = kPaper.layer_case();
   const TildeUnits u = kPaper.tilde_units();
-  const double rho_i = ion_density_si(c.rho0, c.ion_c, c.ion_c_prime);
+  const double rho_i = layer::ion_density(c.rho0, c.ion_c, c.ion_c_prime);
   expect_quoted(rho_i, 9.78e-22);
   const double x_i = (rho_i / kPaper.real("mu_ion")) / (c.rho0 / kPaper.real("mu_neutral"));
   expect_quoted(x_i, 4.4e-9, 1e-2);
