@@ -19,7 +19,9 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/numerics/*.cpp
      ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
-     ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp)
+     ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp
+     # every module's section of the one parameter table
+     ${CMAKE_SOURCE_DIR}/solver/sph/params.cpp ${CMAKE_SOURCE_DIR}/solver/grid/params.cpp)
 add_library(adl_core STATIC ${ADL_CORE_SOURCES})
 target_include_directories(adl_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(adl_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5)
@@ -28,6 +30,7 @@ add_library(adl_solver INTERFACE)
 target_link_libraries(adl_solver INTERFACE adl_core)
 foreach(module sph grid)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/${module}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/params\\.cpp$")  # in adl_core
   if(sources)
     add_library(adl_${module} STATIC ${sources})
     target_link_libraries(adl_${module} PUBLIC adl_core)

@@ -1,6 +1,7 @@
 #include "solver/params.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -20,17 +21,21 @@ std::vector<ParamSpec> build_table() {
        "isothermal sound speed a of the neutrals (p = a^2 rho)", "layer"},
       {"alpha0", "1", K::Real, 1.0, 0.0, 100.0,
        "initial ratio of magnetic to gas pressure B^2/(2 mu0 p), constant in the layer", "layer"},
-      {"gamma_ad", "m^3/(kg s)", K::Real, 3.5e10, 1e6, 1e14,
-       "ion-neutral collision drag coefficient gamma_AD, eq. (1)", "layer"},
-      {"ion_c", "kg^(1/2)/m^(3/2)", K::Real, 7.5e-15, 1e-20, 1e-10,
-       "C of the ion density law rho_i = C (rho^(1/2) + C' rho^(-2)), eq. (2)", "layer"},
-      {"ion_c_prime", "kg^(5/2)/m^(15/2)", K::Real, 4e-44, 0.0, 1e-30,
-       "C' of the ion density law, eq. (2); 0 lets flux leave through the surface", "layer"},
+      ParamSpec{"gamma_ad", "m^3/(kg s)", K::Real, 3.5e10, 1e6, 1e14,
+                "ion-neutral collision drag coefficient gamma_AD, eq. (1)", "layer"}
+          .mid_run_in({"sph"}),  // fd, grid: it sets their time unit
+      ParamSpec{"ion_c", "kg^(1/2)/m^(3/2)", K::Real, 7.5e-15, 1e-20, 1e-10,
+                "C of the ion density law rho_i = C (rho^(1/2) + C' rho^(-2)), eq. (2)", "layer"}
+          .mid_run_in({"sph"}),
+      ParamSpec{"ion_c_prime", "kg^(5/2)/m^(15/2)", K::Real, 4e-44, 0.0, 1e-30,
+                "C' of the ion density law, eq. (2); 0 lets flux leave through the surface",
+                "layer"}
+          .mid_run_in({"fd", "grid", "sph"}),
       {"mu_neutral", "m_H", K::Real, 2.3, 1.0, 100.0,
        "mean molecular mass of the neutrals", "layer"},
       {"mu_ion", "m_H", K::Real, 30.0, 1.0, 1000.0, "mean molecular mass of the ions", "layer"},
   };
-  // Each solver module owns its section of the table (solver/params_<module>.cpp).
+  // Each module owns its section of the table (solver/<module>/params.cpp).
   for (auto section : {fd_param_specs, sph_param_specs, grid_param_specs, thermal_param_specs})
     for (auto& spec : section()) t.push_back(std::move(spec));
   return t;
@@ -58,6 +63,40 @@ std::string fmt_number(double v) {
 }
 
 }  // namespace
+
+bool ParamSpec::acts_mid_run_in(std::string_view solver) const {
+  return std::find(mid_run.begin(), mid_run.end(), solver) != mid_run.end();
+}
+
+std::string describe_mid_run(const ParamSpec& spec) {
+  if (spec.mid_run.empty()) return "no (on restart)";
+  std::string out;
+  for (const auto& solver : spec.mid_run) out += (out.empty() ? "" : ", ") + solver;
+  return out;
+}
+
+bool parse_decimal(std::string_view text, double& value) {
+  size_t i = 0;
+  const auto digits = [&] {
+    const size_t start = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    return i - start;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.') ++i, mantissa += digits();
+  if (mantissa == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  if (i != text.size()) return false;
+  const std::string str(text);
+  errno = 0;
+  value = std::strtod(str.c_str(), nullptr);
+  return errno != ERANGE || std::fabs(value) < 1.0;  // underflow to ~0 is a number
+}
 
 const std::vector<ParamSpec>& param_table() {
   static const std::vector<ParamSpec> table = build_table();
@@ -125,6 +164,14 @@ size_t Params::index_of(std::string_view name) const {
   throw ParamError(msg);
 }
 
+int Params::choice_value(std::string_view name, const void* type) const {
+  const size_t i = index_of(name);
+  const auto& spec = param_table()[i];
+  if (spec.kind != K::Choice || spec.choice_type != type)
+    throw std::logic_error("parameter '" + spec.name + "' is not a choice of this enumeration");
+  return spec.choice_values.at(static_cast<size_t>(values_[i]));
+}
+
 double Params::real(std::string_view name) const { return values_[index_of(name)]; }
 long Params::integer(std::string_view name) const {
   return static_cast<long>(values_[index_of(name)]);
@@ -150,7 +197,10 @@ void Params::set(std::string_view name, double value) {
       if (value < s.min || value > s.max) reject();
       break;
     case K::Integer:
-      if (value != std::floor(value) || value < s.min || value > s.max) reject();
+      if (value != std::floor(value))
+        throw ParamError("parameter '" + s.name + "' = " + fmt_number(value) +
+                         " is not an integer: allowed is " + describe_allowed(s));
+      if (value < s.min || value > s.max) reject();
       break;
     case K::Boolean:
       if (value != 0.0 && value != 1.0) reject();
@@ -178,10 +228,8 @@ void Params::set(std::string_view name, std::string_view text) {
     throw ParamError("parameter '" + s.name + "' = '" + str + "' is not allowed: allowed is " +
                      describe_allowed(s));
   }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(str.c_str(), &end);
-  if (str.empty() || end != str.c_str() + str.size() || errno == ERANGE)
+  double v = 0.0;
+  if (!parse_decimal(str, v))
     throw ParamError("parameter '" + s.name + "' = '" + str + "' is not a number: allowed is " +
                      describe_allowed(s));
   set(name, v);
@@ -210,10 +258,12 @@ LayerCase Params::layer_case() const {
 
 std::string params_markdown() {
   std::ostringstream os;
-  os << "| name | unit | default | allowed | description |\n|---|---|---|---|---|\n";
+  os << "| name | unit | default | allowed | mid-run | description |\n"
+        "|---|---|---|---|---|---|\n";
   for (const auto& p : param_table())
     os << "| `" << p.name << "` | " << p.unit << " | " << format_param_value(p, p.default_value)
-       << " | " << describe_allowed(p) << " | " << p.doc << " |\n";
+       << " | " << describe_allowed(p) << " | " << describe_mid_run(p) << " | " << p.doc
+       << " |\n";
   return os.str();
 }
 

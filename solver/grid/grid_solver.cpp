@@ -33,7 +33,7 @@ GridConfig GridConfig::from(const Params& p) {
   c.alpha0 = p.real("alpha0");
   c.eps = u.eps_tilde;
   c.points = static_cast<int>(p.integer("grid_points"));
-  c.edge = p.choice("grid_edge") == "truncated" ? GridEdge::Truncated : GridEdge::Surface;
+  c.edge = p.choice_as<GridEdge>("grid_edge");
   c.zmax_zinf = p.real("grid_zmax");
   c.edge_zinf = p.real("grid_edge_zinf");
   c.dt_max = p.real("grid_dt_max");

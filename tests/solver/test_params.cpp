@@ -82,3 +82,74 @@ TEST(ParamTable, MarkdownListsEveryParameter) {
   const std::string md = params_markdown();
   for (const auto& p : param_table()) EXPECT_NE(md.find("`" + p.name + "`"), std::string::npos);
 }
+
+TEST(ParamTable, EveryChoiceIsAnEnumeration) {
+  for (const auto& p : param_table()) {
+    if (p.kind != ParamKind::Choice) continue;
+    EXPECT_NE(p.choice_type, nullptr) << p.name << " is not declared with choice_spec<E>";
+    EXPECT_EQ(p.choice_values.size(), p.choices.size()) << p.name;
+    EXPECT_GE(p.default_value, 0.0) << p.name << ": its default is not one of its choices";
+    const std::set<int> distinct(p.choice_values.begin(), p.choice_values.end());
+    EXPECT_EQ(distinct.size(), p.choices.size()) << p.name << ": two names, one enumerator";
+  }
+}
+
+enum class Colour { Red, Green };
+enum class Shape { Round, Square };
+
+TEST(ParamTable, ChoiceGivesItsEnumeratorAndRefusesAnotherEnumeration) {
+  const ParamSpec spec = choice_spec<Colour>("colour", Colour::Green,
+                                             {{Colour::Green, "green"}, {Colour::Red, "red"}},
+                                             "a test choice", "test");
+  EXPECT_EQ(spec.choices, (std::vector<std::string>{"green", "red"}));
+  EXPECT_EQ(spec.default_value, 0.0);
+  EXPECT_EQ(spec.choice_values, (std::vector<int>{1, 0}));
+  EXPECT_EQ(spec.choice_type, &kChoiceTag<Colour>);
+  EXPECT_NE(spec.choice_type, &kChoiceTag<Shape>);
+  Params p;
+  EXPECT_EQ(p.choice("grid_edge"), "surface");
+  p.set("grid_edge", std::string_view("truncated"));
+  EXPECT_THROW(p.choice_as<Shape>("grid_edge"), std::logic_error);
+  EXPECT_THROW(p.choice_as<Shape>("alpha0"), std::logic_error);
+}
+
+TEST(ParamTable, MidRunColumnNamesKnownSolvers) {
+  const std::set<std::string> solvers{"fd", "grid", "sph"};
+  int mid_run = 0;
+  for (const auto& p : param_table())
+    for (const auto& s : p.mid_run) {
+      EXPECT_TRUE(solvers.count(s)) << p.name << ": unknown solver " << s;
+      ++mid_run;
+    }
+  EXPECT_GT(mid_run, 0);
+  EXPECT_TRUE(find_param("ion_c")->acts_mid_run_in("sph"));
+  EXPECT_FALSE(find_param("ion_c")->acts_mid_run_in("fd"));  // it sets the fd's time unit
+  EXPECT_FALSE(find_param("sph_particles")->acts_mid_run_in("sph"));
+  EXPECT_EQ(describe_mid_run(*find_param("sph_particles")), "no (on restart)");
+  EXPECT_EQ(describe_mid_run(*find_param("ion_c_prime")), "fd, grid, sph");
+}
+
+TEST(ParamTable, NumbersAreStrictDecimals) {
+  double v = 0.0;
+  for (const char* ok : {"1", "-2.5", "+3.", ".5", "1e-14", "4E+2", "0"}) {
+    EXPECT_TRUE(parse_decimal(ok, v)) << ok;
+  }
+  EXPECT_TRUE(parse_decimal("1e-14", v) && v == 1e-14);
+  for (const char* bad : {"", "0x10", "inf", "nan", " 1", "1 ", "1e", "e5", ".", "1.2.3",
+                          "1e400", "--1", "1,5", "16kg"}) {
+    EXPECT_FALSE(parse_decimal(bad, v)) << bad;
+  }
+  Params p;
+  EXPECT_THROW(p.set("alpha0", std::string_view("0x10")), ParamError);
+  EXPECT_EQ(p.real("alpha0"), 1.0);
+}
+
+TEST(ParamTable, NonIntegerIsCalledNotAnInteger) {
+  Params p;
+  try {
+    p.set("sph_particles", std::string_view("1000.5"));
+    FAIL() << "1000.5 particles accepted";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an integer"), std::string::npos) << e.what();
+  }
+}

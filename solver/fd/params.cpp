@@ -12,8 +12,10 @@ std::vector<ParamSpec> fd_param_specs() {
       {"fd_zmax", "z_inf", K::Real, 11.0, 4.0, 30.0,
        "outer grid point, as initial z / z_inf; the last cell reaches the surface sigma~ = 1",
        "fd"},
-      {"fd_dt_max", "t~", K::Real, 0.02, 1e-6, 1.0,
-       "largest time step of the finite-difference solver (BDF2), in tilde time units", "fd"},
+      ParamSpec{"fd_dt_max", "t~", K::Real, 0.02, 1e-6, 1.0,
+                "largest time step of the finite-difference solver (BDF2), in tilde time units",
+                "fd"}
+          .mid_run_in({"fd"}),
   };
 }
 

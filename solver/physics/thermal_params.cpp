@@ -49,6 +49,13 @@ std::vector<ParamSpec> thermal_param_specs() {
                   table[i].log_n);
     t.push_back({name, "1", K::Real, table[i].beta, 0.0, 6.0, doc, "thermal"});
   }
+  // The energy equation's coefficients act at once in both solvers that have it; the
+  // adiabatic index in the fd's isobaric equation only (the SPH's u keeps its gamma).
+  for (ParamSpec& spec : t)
+    if (spec.name == "gamma_adiabatic")
+      spec.mid_run = {"fd"};
+    else if (spec.name != "energy_equation")
+      spec.mid_run = {"fd", "sph"};
   return t;
 }
 
