@@ -1,8 +1,14 @@
 #include "solver/sph/boundaries.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
 #include "solver/sph/particles.hpp"
+#include "solver/sph/sph_common.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 namespace adl::sph {
 
@@ -62,6 +68,84 @@ EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
     }
   }
   return ev;
+}
+
+}  // namespace adl::sph
+
+// ---- the solver's boundary ions --------------------------------------------------------
+
+namespace adl::sph {
+
+// Boundary ions: boundary_ions_per_side_ particles (4 h deep) beyond the outermost ion on
+// each side, at its own volume 1/n = h/eta (h of the last evaluation, so they move rigidly
+// with it) or, sph_boundary_spacing = edge_pair, at the spacing of the two outermost ions;
+// rebuilt at every evaluation after dropping the old ones and the bared ions. They complete
+// the neighbour sets of the edge ions; their field is set by extrapolate_boundary_field,
+// their drift linearly extrapolated (paper section 3); they never move (the next evaluation
+// rebuilds them).
+void SphSolver::rebuild_boundary_ions() {
+  std::vector<char>& keep = keep_;
+  keep.assign(i_.size(), 0);
+  for (size_t k = 0; k < i_.size(); ++k)
+    keep[k] = is_cloud(i_.flag[k]) || i_.flag[k] == std::uint8_t(Flag::Envelope);
+  i_.keep_only(keep);
+  if (i_.size() < 8) throw std::runtime_error("sph: fewer than 8 ions left in the layer");
+  const size_t nb = boundary_ions_per_side_;
+  i_.padded(nb, nb, padded_);
+  std::swap(i_, padded_);
+  const size_t lo = nb, hi = i_.size() - nb - 1;  // outermost cloud ions
+  for (size_t j = 1; j <= nb; ++j) {
+    for (size_t k : {lo - j, hi + j}) {
+      const BoundaryRule r = boundary_rule(k);
+      i_.z[k] = i_.z[r.edge] + r.j * r.spacing;
+      i_.h[k] = i_.h[r.edge];
+    }
+  }
+}
+
+SphSolver::BoundaryRule SphSolver::boundary_rule(size_t k) const {
+  const size_t nb = boundary_ions_per_side_, lo = nb, hi = i_.size() - nb - 1;
+  BoundaryRule r;
+  r.edge = k < lo ? lo : hi;
+  r.j = k < lo ? double(lo - k) : double(k - hi);
+  const long edge = long(r.edge);
+  if (cfg_.boundary_pair_spacing) {
+    // edge_pair: a close pair at the edge packs the boundary ions, raising the edge ion's n
+    // and B, which drives it out faster the closer the pair (a runaway at N = 16000,
+    // stability.md)
+    const size_t inner = k < lo ? lo + 1 : hi - 1;
+    r.spacing = i_.z[r.edge] - i_.z[inner];
+    r.position = {{edge, long(inner)}, {1.0 + r.j, -r.j}};
+  } else {  // edge_volume: rigidly with the edge ion (its h held)
+    r.spacing = (k < lo ? -1.0 : 1.0) * i_.h[r.edge] / cfg_.eta;
+    r.position = {{edge, edge}, {1.0, 0.0}};
+  }
+  r.envelope = cfg_.boundary_field == SphConfig::BoundaryField::Envelope;
+  const double rho_edge = i_.rho_n[r.edge];
+  r.field_scale = r.envelope ? 0.0
+                  : cfg_.boundary_field == SphConfig::BoundaryField::Alpha && rho_edge > 0.0
+                      ? std::sqrt(i_.rho_n[k] / rho_edge)  // B_g = B_e (rho_g/rho_e)^1/2
+                      : 1.0;
+  return r;
+}
+
+void SphSolver::extrapolate_boundary_field() {
+  // Zero-gradient extrapolation: a boundary ion carries the field of the outermost cloud ion
+  // on its side. It completes the edge ion's neighbour set without pushing it: the edge ion
+  // drifts under the gradient of its inner neighbours only. (Extrapolations that let the field
+  // fall beyond the edge, from the edge ions' own B or with B^2/rho kept, feed back on the
+  // spacing of the edge ions: an edge ion that moves out sees a steeper gradient and runs
+  // away, measured in docs/sph.md.)
+  const size_t nb = boundary_ions_per_side_;
+  const size_t lo = nb, hi = i_.size() - nb - 1;
+  const double envelope_b = std::sqrt(2.0 * cfg_.alpha0 * kMu0) * cfg_.sound_speed;
+  for (size_t j = 1; j <= nb; ++j) {
+    for (size_t k : {lo - j, hi + j}) {
+      const BoundaryRule r = boundary_rule(k);
+      i_.B[k] = r.envelope ? envelope_b * std::sqrt(i_.rho_n[k])  // eqs. (20)-(21): B^2/2mu0 = alpha0 p
+                           : i_.B[r.edge] * r.field_scale;
+    }
+  }
 }
 
 }  // namespace adl::sph
