@@ -129,19 +129,7 @@ Profile SphSolver::profile() const {
     }
     p.sigma.push_back(s / cfg_.sigma_inf);
   }
-  if (cfg_.energy) {
-    // the thermal fields at the profile's ions: T from the neutrals' u (Neville, as B to the
-    // neutrals), the rates at the ion's neutral density, rho_i and drift
-    std::vector<double> zi, rn, ri, vdi, Tn(n_.size()), Ti;
-    for (size_t k = 0; k < i_.size(); ++k) {
-      if (i_.flag[k] == std::uint8_t(Flag::Boundary) || i_.z[k] < 0.0) continue;
-      zi.push_back(i_.z[k]), rn.push_back(i_.rho_n[k]), ri.push_back(i_.rho_i[k]);
-      vdi.push_back(cfg_.drift && is_cloud(i_.flag[k]) ? i_.vd[k] : 0.0);
-    }
-    for (size_t k = 0; k < n_.size(); ++k) Tn[k] = temperature_of(n_.u[k]);
-    interpolate_from_nearest(zi, n_.z, Tn, cfg_.neville_points, Ti);
-    thermal_fields(rn, Ti, ri, vdi, p.extra);
-  }
+  energy_->add_profile_fields(*this, p);  // energy equation: the thermal fields
   return p;
 }
 
@@ -176,42 +164,7 @@ Diagnostics SphSolver::diagnostics() const {
       {"rkl2_stages", double(rkl2_stages_)},  // rkl2 mode: drift stages over all steps
       {"rejected_steps", double(rejected_steps_)},  // rkl2 steps retried with half the step
   };
-  if (cfg_.energy) {
-    // energies per area in units of sigma_inf a^2 (code), all neutrals and non-boundary ions;
-    // energy_balance = E_total + radiated - boundary_work is constant for an exact scheme
-    const double e_unit = 1.0 / (cfg_.sigma_inf * cfg_.sound_speed * cfg_.sound_speed);
-    const LayerEnergy e = layer_energy(false);
-    std::vector<double> zero{0.0}, hx, Tc, Tn(n_.size());
-    for (size_t k = 0; k < n_.size(); ++k) Tn[k] = temperature_of(n_.u[k]);
-    interpolate_from_nearest(zero, n_.z, Tn, cfg_.neville_points, Tc);
-    double T_min = 0, T_max = 0;
-    bool first = true;
-    for (size_t k = 0; k < n_.size(); ++k) {
-      if (!is_cloud(n_.flag[k])) continue;
-      T_min = first ? Tn[k] : std::min(T_min, Tn[k]);
-      T_max = first ? Tn[k] : std::max(T_max, Tn[k]);
-      first = false;
-    }
-    Profile f;  // only its extra fields
-    thermal_fields(n_.rho, Tn, n_.rho_i, n_.vd, f.extra);
-    const std::vector<double>& flags = *f.field("unstable");
-    double unstable = 0;
-    for (size_t k = 0; k < n_.size(); ++k)
-      if (is_cloud(n_.flag[k]) && flags[k] > 0.5) ++unstable;
-    d.values.insert(d.values.end(),
-                    {{"T_c", Tc[0]},
-                     {"T_min", T_min},
-                     {"T_max", T_max},
-                     {"unstable_neutrals_in_cloud", unstable},
-                     {"E_kinetic", e.kinetic * e_unit},
-                     {"E_thermal", e.thermal * e_unit},
-                     {"E_grav", e.gravitational * e_unit},
-                     {"E_magnetic", e.magnetic * e_unit},
-                     {"E_total", e.total() * e_unit},
-                     {"radiated", radiated_ * e_unit},
-                     {"boundary_work", boundary_work_ * e_unit},
-                     {"energy_balance", (e.total() + radiated_ - boundary_work_) * e_unit}});
-  }
+  energy_->add_diagnostics(*this, d);  // energy equation: temperatures, energies
   return d;
 }
 
@@ -226,18 +179,11 @@ ParticleTable make_table(size_t n) {
 }  // namespace
 
 ParticleTable SphSolver::neutral_table() const {
-  const CodeUnits& c = cfg_.code;
   std::vector<double> B;
   interpolate_from_nearest(n_.z, i_.z, i_.B, cfg_.neville_points, B);
   ParticleTable t =
       table_in_tilde_units({n_.z, n_.rho, B, n_.vd, n_.v, n_.mass, n_.h, n_.rho_i, n_.flag, n_.id});
-  if (cfg_.energy) {
-    std::vector<double> T(n_.size()), u(n_.size());
-    for (size_t k = 0; k < n_.size(); ++k)
-      T[k] = temperature_of(n_.u[k]), u[k] = n_.u[k] * c.velocity * c.velocity;
-    thermal_fields(n_.rho, T, n_.rho_i, n_.vd, t.extra);
-    t.extra.insert(t.extra.begin() + 1, {"u_J_kg", u});
-  }
+  energy_->add_table_fields(*this, t);  // energy equation: T, u, the thermal fields
   return t;
 }
 
@@ -278,9 +224,7 @@ LayerEnergy SphSolver::layer_energy(bool cloud_only) const {
   for (size_t k = 0; k < n_.size(); ++k) {
     if (cloud_only && !is_cloud(n_.flag[k])) continue;
     e.kinetic += 0.5 * n_.mass[k] * n_.v[k] * n_.v[k];
-    e.thermal += n_.mass[k] * (cfg_.energy ? n_.u[k]
-                                           : cfg_.sound_speed * cfg_.sound_speed /
-                                                 (cfg_.thermal.gamma - 1.0));
+    e.thermal += n_.mass[k] * energy_->specific_energy(n_, k, cfg_);
   }
   // W = pi G sum_a sum_b m_a m_b |z_a - z_b| = 2 pi G sum_b m_b (z_b M_<b - S_<b), z sorted
   std::vector<size_t> order(n_.size());

@@ -15,14 +15,14 @@ namespace adl::sph {
 
 SphSolver::SphSolver(const Params& params) : SphSolver(SphConfig::from(params)) {}
 
-SphSolver::SphSolver(const SphConfig& config) : cfg_(config) {
+SphSolver::SphSolver(const SphConfig& config)
+    : cfg_(config), energy_(Thermodynamics::make(cfg_)) {
   to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
   set_particle_threads(cfg_.threads);
   set_up();
   if (cfg_.relax_dynamical_times > 0.0) relax();
   // a perturbation of the relaxed equilibrium (tests: the layer breathes)
-  if (cfg_.energy && cfg_.initial_u_factor != 1.0)
-    for (double& u : n_.u) u *= cfg_.initial_u_factor;
+  energy_->scale_energy(n_, cfg_.initial_u_factor);
   compute_state();
   rho_c_first_ = central_density() * cfg_.code.density / cfg_.tilde.density;
 }
@@ -100,13 +100,7 @@ void SphSolver::set_up() {
     i_.flux[k] = B / i_.number[k];
     i_.mass[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime) / i_.number[k];
   }
-  // energy equation: u of the isothermal layer's pressure p = a^2 rho, so the start is the
-  // same equilibrium (p = (gamma - 1) rho u)
-  if (cfg_.energy) {
-    const double u0 = a * a / (cfg_.thermal.gamma - 1.0);
-    std::fill(n_.u.begin(), n_.u.end(), u0);
-    std::fill(n_.dudt.begin(), n_.dudt.end(), 0.0);
-  }
+  energy_->initialise(n_, cfg_);  // energy equation: u of p = a^2 rho
   // the boundary ions are rebuilt at every evaluation (rebuild_boundary_ions)
   std::vector<char> keep(i_.size());
   for (size_t k = 0; k < i_.size(); ++k) keep[k] = is_cloud(i_.flag[k]);

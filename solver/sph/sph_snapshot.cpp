@@ -48,12 +48,7 @@ SolverState SphSolver::snapshot() const {
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
-  if (cfg_.energy) {  // energy equation: u, its rate and the boundary's force accelerations
-    st.arrays.emplace_back("n_u", n_.u);
-    st.arrays.emplace_back("n_dudt", n_.dudt);
-    st.arrays.emplace_back("energy_acc_free", acc_free_);
-    st.arrays.emplace_back("energy_scalars", std::vector<double>{radiated_, boundary_work_});
-  }
+  energy_->save(n_, st);  // energy equation: u, its rate, the boundary's force accelerations
   st.scalars = {{"t_code", t_},
                 {"dt_prev", dt_prev_},
                 {"steps", double(steps_)},
@@ -98,15 +93,7 @@ void SphSolver::restore(const SolverState& st) {
   });
   if (!sizes_ok)
     throw std::runtime_error("sph snapshot arrays have inconsistent sizes or non-finite values (corrupt file?)");
-  if (cfg_.energy) {
-    n_.u = st.array("n_u");  // throws, naming it, for an isothermal snapshot
-    n_.dudt = st.array("n_dudt");
-    acc_free_ = st.array("energy_acc_free");
-    const auto& es = st.array("energy_scalars");
-    if (n_.u.size() != nn || n_.dudt.size() != nn || acc_free_.size() != nn || es.size() != 2)
-      throw std::runtime_error("sph snapshot energy arrays have inconsistent sizes");
-    radiated_ = es[0], boundary_work_ = es[1];
-  }
+  energy_->restore(st, n_);
   const auto& bared = st.array("bared_events");
   bared_.clear();
   for (size_t k = 0; k + 4 <= bared.size(); k += 4)

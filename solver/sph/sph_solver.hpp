@@ -10,6 +10,7 @@
 //   -> drift at the neutrals (Neville), drag gamma rho_i v_d, pressure + viscosity,
 //      gravity eq. (25) -> boundary extrapolation -> time-step terms eq. (27).
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "solver/sph/ions.hpp"
 #include "solver/sph/particles.hpp"
 #include "solver/sph/stability.hpp"
+#include "solver/sph/thermodynamics.hpp"
 #include "solver/sph/timestep.hpp"
 #include "solver/units.hpp"
 
@@ -143,8 +145,8 @@ class SphSolver final : public Solver {
   // the work the boundary neutrals' extrapolated accelerations and u do on the layer
   // (sum over boundary neutrals of m (v a_assigned - v a_forces) dt + m (du - du_forces)).
   LayerEnergy layer_energy(bool cloud_only = false) const;
-  double radiated() const { return radiated_; }
-  double boundary_work() const { return boundary_work_; }
+  double radiated() const { return energy_->radiated(); }
+  double boundary_work() const { return energy_->boundary_work(); }
   double temperature_of(double u) const;  // K
 
  private:
@@ -183,13 +185,6 @@ class SphSolver final : public Solver {
   std::string oscillation_message() const;  // the unstable-step stop, with its cause
   long cloud_rank_from_edge(long id) const;  // 1 = outermost cloud ion; -1: not a cloud ion
   void check_finite() const;
-  // energy equation: u over dt (adiabatic rate of the step's start, cooling implicit), boundary u
-  void advance_internal_energy(double dt);
-  void set_boundary_energy();
-  // per-particle thermal fields at density rho (code), u (code), rho_i (code), v_d (code)
-  void thermal_fields(const std::vector<double>& rho, const std::vector<double>& T,
-                      const std::vector<double>& rho_i, const std::vector<double>& vd,
-                      std::vector<std::pair<std::string, std::vector<double>>>& out) const;
   // the step the criteria allow (rkl2 mode: hydrodynamic terms only) and its limiter
   double allowed_step(std::string* name) const;
   // rkl2 mode: the ion drift dz/dt = v_d(z) over dt by RKL2 with the neutrals held
@@ -212,10 +207,7 @@ class SphSolver final : public Solver {
   long entered_envelope_ = 0;
   double escaped_flux_ = 0.0;
   double rho_floor_ = 0.0;
-  double radiated_ = 0.0, boundary_work_ = 0.0;
-  std::vector<double> p_, c_, c_ions_, acc_free_;  // energy equation work space
-  std::vector<double> bw_v_, bw_d_;                 // boundary work, by neutral id
-  std::vector<double> ad_w_m3_;                     // AD heating per neutral, W/m^3
+  std::unique_ptr<Thermodynamics> energy_;  // isothermal or the energy equation (eq. 28)
   // work space, allocated once
   std::vector<size_t> perm_;
   std::vector<char> keep_;

@@ -21,7 +21,7 @@ void SphSolver::sort_species() {
 
 void SphSolver::compute_state() {
   sort_species();
-  if (cfg_.energy) set_boundary_energy();
+  energy_->set_boundary(n_);
   compute_neutral_density();
   compute_ion_state();
   compute_neutral_forces();
@@ -104,29 +104,18 @@ DriftInputs SphSolver::drift_inputs() const {
 // Neutral accelerations: drift at the neutrals (Neville), drag, pressure + viscosity, gravity
 // eq. (25), boundary-neutral extrapolation.
 void SphSolver::compute_neutral_forces() {
-  const double a = cfg_.sound_speed;
   // neutrals: drift by Neville interpolation from the nearest ions, drag, pressure, gravity
   interpolate_from_nearest(n_.z, i_.z, i_.vd, cfg_.neville_points, n_.vd);
   for (size_t k = 0; k < n_.size(); ++k) {
     n_.rho_i[k] = ion_density(n_.rho[k], cfg_.ion_c, cfg_.ion_c_prime);
     n_.acc_drag[k] = cfg_.gamma_ad * n_.rho_i[k] * n_.vd[k];  // a_drag = gamma rho_i v_d
   }
-  if (cfg_.energy) {  // p = (gamma - 1) rho u, symmetric form with du/dt (energy.hpp)
-    ideal_gas_eos(n_.rho, n_.u, cfg_.thermal.gamma, p_, c_);
-    pressure_energy_rates(n_.z, n_.v, n_.mass, n_.h, n_.rho, p_, c_, cfg_.viscosity,
-                          n_.acc_pressure, n_.dudt);
-  } else {
-    pressure_acceleration(n_.z, n_.v, n_.mass, n_.h, n_.rho, a, cfg_.viscosity, n_.acc_pressure);
-  }
+  energy_->pressure(n_, cfg_);  // a^2 rho, or (gamma - 1) rho u with du/dt (energy.hpp)
   layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);  // sigma also for the outputs
   if (!cfg_.gravity) std::fill(n_.acc_gravity.begin(), n_.acc_gravity.end(), 0.0);
   // boundary neutrals: pressure and drag of the outermost cloud neutral (constant) or the
   // paper's linear extrapolation; gravity is their own
   const int bn_order = cfg_.boundary_linear ? 1 : 0;
-  if (cfg_.energy) {  // the forces' own accelerations, for the boundary work
-    acc_free_.resize(n_.size());
-    for (size_t k = 0; k < n_.size(); ++k) acc_free_[k] = n_.acc_pressure[k];
-  }
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_pressure, bn_order);
   extrapolate_from_cloud(n_.z, n_.flag, n_.acc_drag, bn_order);
   for (size_t k = 0; k < n_.size(); ++k)
@@ -134,17 +123,18 @@ void SphSolver::compute_neutral_forces() {
 }
 
 void SphSolver::compute_timestep_terms() {
-  const double a = cfg_.sound_speed;
   // time-step terms, eq. (27) (+ the diffusion-mode limits)
   TimestepTerms t;
+  const std::vector<double>& c_n = energy_->sound_speed();  // energy equation: per particle
   t.paper_mode = cfg_.timestep == TimestepMode::Paper;
   for (size_t k = 0; k < n_.size(); ++k) {
     const double h = n_.h[k];
     if (n_.v[k] != 0.0) t.include(t.velocity, h / std::abs(n_.v[k]));
-    t.include(t.sound, h / (cfg_.energy ? c_[k] : a));
+    t.include(t.sound, h / c_n[k]);
   }
-  // energy equation: the per-particle sound speed at the ions for the magnetosonic term
-  if (cfg_.energy) interpolate_from_nearest(i_.z, n_.z, c_, cfg_.neville_points, c_ions_);
+  // the sound speed at the ions for the magnetosonic term (energy equation: per particle)
+  energy_->sound_speed_at_ions(i_.z, n_, cfg_);
+  const std::vector<double>& c_i = energy_->ion_sound_speed();
   for (size_t k = 0; k < i_.size(); ++k) {
     if (!is_cloud(i_.flag[k])) continue;
     const double h = std::min(i_.h[k], i_.h_cross[k]);
@@ -153,7 +143,7 @@ void SphSolver::compute_timestep_terms() {
     // limit), so only the neutral velocity at the ion limits the hydrodynamic step
     const double v_ion = cfg_.timestep == TimestepMode::Rkl2 ? i_.v_neutral[k] : i_.v[k];
     if (v_ion != 0.0) t.include(t.velocity, h / std::abs(v_ion));
-    const double cs = cfg_.energy ? std::max(c_ions_[k], 0.0) : a;
+    const double cs = std::max(c_i[k], 0.0);
     t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(cs * cs + B2 / (kMu0 * i_.rho_n[k])));
     if (cfg_.timestep == TimestepMode::Paper) {
       t.include(t.alfven_ion, h / std::sqrt(B2 / (kMu0 * i_.rho_i[k])));

@@ -32,17 +32,7 @@ double SphSolver::step(double dt_max) {
   if (cfg_.drift && cfg_.timestep != TimestepMode::Rkl2 &&
       cfg_.timestep != TimestepMode::Implicit && std::isfinite(terms_.diffusion))
     max_diffusion_ratio_ = std::max(max_diffusion_ratio_, dt / terms_.diffusion);
-  if (cfg_.energy) {  // boundary work: the start velocity and assigned-minus-force acceleration
-    long max_id = 0;
-    for (long id : n_.id) max_id = std::max(max_id, id);
-    bw_v_.assign(size_t(max_id + 1), 0.0);
-    bw_d_.assign(size_t(max_id + 1), 0.0);
-    for (size_t k = 0; k < n_.size(); ++k) {
-      if (is_cloud(n_.flag[k])) continue;
-      bw_v_[size_t(n_.id[k])] = n_.v[k];
-      bw_d_[size_t(n_.id[k])] = n_.acc[k] - n_.acc_gravity[k] - acc_free_[k];
-    }
-  }
+  energy_->begin_step(n_);
   if (cfg_.timestep == TimestepMode::Rkl2) {
     // Lie splitting: (1) hydrodynamics over dt, kick-drift-kick neutrals, the ions carried by
     // the neutral velocity at the ions (eq. 26 first term, AB2; v_prev holds its last value);
@@ -50,7 +40,7 @@ double SphSolver::step(double dt_max) {
     // gives the accelerations of the next step.
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
-    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
+    energy_->advance(n_, cfg_, dt);  // rates of the step's start
     if (cfg_.integrator == Integrator::Kdk) drift_ab2(i_.z, i_.v_neutral, i_.v_prev, dt, dt_prev_);
     else drift(i_.z, i_.v_neutral, dt);
     i_.v_prev = i_.v_neutral;
@@ -71,7 +61,7 @@ double SphSolver::step(double dt_max) {
     // eq. (26)'s carry by the neutral velocity at the ions in the explicit part
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
-    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
+    energy_->advance(n_, cfg_, dt);  // rates of the step's start
     drift_ions_implicit(dt);
     for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
     compute_state();
@@ -80,7 +70,7 @@ double SphSolver::step(double dt_max) {
     // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
     for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
     drift(n_.z, n_.v_half, dt);
-    if (cfg_.energy) advance_internal_energy(dt);  // rates of the step's start
+    energy_->advance(n_, cfg_, dt);  // rates of the step's start
     drift_ab2(i_.z, i_.v, i_.v_prev, dt, dt_prev_);
     i_.v_prev = i_.v;
     // predicted full-step velocity for the velocity-dependent terms (viscosity, eq. 26)
@@ -90,24 +80,14 @@ double SphSolver::step(double dt_max) {
   } else {
     kick(n_.v, n_.acc, dt);
     drift(n_.z, n_.v, dt);
-    if (cfg_.energy) advance_internal_energy(dt);
+    energy_->advance(n_, cfg_, dt);
     i_.v_prev = i_.v;
     drift(i_.z, i_.v, dt);
     compute_state();
   }
-  if (cfg_.energy) {
-    // kinetic work of the boundary's assigned accelerations: m vbar dt (d_n + d_n+1)/2
-    // (kick-drift-kick) or m vbar dt d_n (simple), vbar = (v_n + v_n+1)/2
-    const bool kdk = cfg_.timestep == TimestepMode::Rkl2 ||
-                     cfg_.timestep == TimestepMode::Implicit || cfg_.integrator == Integrator::Kdk;
-    for (size_t k = 0; k < n_.size(); ++k) {
-      if (is_cloud(n_.flag[k])) continue;
-      const size_t id = size_t(n_.id[k]);
-      const double d_end = n_.acc[k] - n_.acc_gravity[k] - acc_free_[k];
-      const double vbar = 0.5 * (bw_v_[id] + n_.v[k]);
-      boundary_work_ += n_.mass[k] * vbar * dt * (kdk ? 0.5 * (bw_d_[id] + d_end) : bw_d_[id]);
-    }
-  }
+  const bool kdk = cfg_.timestep == TimestepMode::Rkl2 ||
+                   cfg_.timestep == TimestepMode::Implicit || cfg_.integrator == Integrator::Kdk;
+  energy_->end_step(n_, dt, kdk);
   implicit_history_ = cfg_.timestep == TimestepMode::Implicit;  // dz_prev, v_prev hold its data
   t_ += dt;
   dt_prev_ = dt;
@@ -141,7 +121,7 @@ void SphSolver::advance_to(double t_tilde) {
       saved_n_ = n_, saved_i_ = i_;
       const long escaped0 = escaped_, envelope0 = entered_envelope_;
       const size_t bared0 = bared_.size();
-      const double escaped_flux0 = escaped_flux_, radiated0 = radiated_, work0 = boundary_work_;
+      const double escaped_flux0 = escaped_flux_, radiated0 = radiated(), work0 = boundary_work();
       const TimestepTerms terms0 = terms_;
       double dt_cap = target - t_;
       for (int attempt = 0;; ++attempt) {
@@ -152,7 +132,7 @@ void SphSolver::advance_to(double t_tilde) {
           if (attempt >= 10) throw;
           n_ = saved_n_, i_ = saved_i_;
           escaped_ = escaped0, entered_envelope_ = envelope0, bared_.resize(bared0);
-          escaped_flux_ = escaped_flux0, radiated_ = radiated0, boundary_work_ = work0;
+          escaped_flux_ = escaped_flux0, energy_->set_books(radiated0, work0);
           terms_ = terms0;
           implicit_.invalidate();
           dt_cap = 0.5 * step_dt_;
