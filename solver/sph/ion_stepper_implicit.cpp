@@ -1,103 +1,151 @@
-#include "solver/sph/sph_solver.hpp"
-
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/sph_common.hpp"
 
 namespace adl::sph {
 
-// implicit mode: the ions' displacement over dt, eq. (26) with the drift implicit about the
-// state of the step's start (implicit_drift.hpp): SBDF2 with the last step's rate (v_prev)
-// and displacement (dz_prev); backward Euler where that history does not hold (below).
-void SphSolver::drift_ions_implicit(double dt) {
-  const size_t n = i_.size();
-  implicit_active_.resize(n);
-  for (size_t k = 0; k < n; ++k) implicit_active_[k] = cfg_.drift && is_cloud(i_.flag[k]) ? 1 : 0;
-  // the same ions drifting in the same order as at the last step's start? Per ion: are its
-  // neighbours (within the Jacobian's half-width, boundary ions aside) the same drifting ions
-  // in the same order? Where not, the last step's rate is no history (a neighbour left or
-  // changed its kind: its field jumps), and the row takes the linearised BDF2 form (with
-  // C x 0.01 at N = 16000 the edge ions' drift rang and grew otherwise).
-  bool same_ions = implicit_ids_.size() == n;
+// kick-drift-kick neutrals; the ions by SBDF2 with the drift's Jacobian J implicit
+// (drift_ions, implicit_drift.hpp; backward Euler where there is no history), eq. (26)'s
+// carry by the neutral velocity at the ions in the explicit part
+void SphSolver::ImplicitStepper::advance(SphSolver& s, double dt) {
+  s.open_kick_drift(dt);
+  drift_ions(s, dt);
+  s.close_kick(dt);
+  s.compute_state();
+  s.close_kick(dt);
+}
+
+// The same ions drifting in the same order as at the last step's start? Per ion: are its
+// neighbours (within the Jacobian's half-width, boundary ions aside) the same drifting ions
+// in the same order? Where not, the last step's rate is no history (a neighbour left or
+// changed its kind: its field jumps), and the row takes the linearised BDF2 form (with
+// C x 0.01 at N = 16000 the edge ions' drift rang and grew otherwise).
+void SphSolver::ImplicitStepper::mark_history(const SphSolver& s) {
+  const Ions& i = s.i_;
+  const size_t n = i.size();
+  active_.resize(n);
+  for (size_t k = 0; k < n; ++k) active_[k] = s.cfg_.drift && is_cloud(i.flag[k]) ? 1 : 0;
+  bool same_ions = ids_.size() == n;
   for (size_t k = 0; k < n && same_ions; ++k)
-    same_ions = implicit_ids_[k] == (implicit_active_[k] ? i_.id[k] : -1);
-  implicit_history_ok_.assign(n, 1);
-  if (!same_ions) {
-    long max_id = 0;  // id -> index, then and now
-    for (long id : i_.id) max_id = std::max(max_id, id);
-    for (long id : implicit_ids_) max_id = std::max(max_id, id);
-    implicit_prev_index_.assign(size_t(max_id + 1), -1);
-    for (size_t k = 0; k < implicit_ids_.size(); ++k)
-      if (implicit_ids_[k] >= 0) implicit_prev_index_[size_t(implicit_ids_[k])] = long(k);
-    implicit_index_.assign(size_t(max_id + 1), -1);
-    for (size_t k = 0; k < n; ++k)
-      if (i_.id[k] >= 0) implicit_index_[size_t(i_.id[k])] = long(k);
-    const long reach = std::max(implicit_.half_width(), 8);
-    for (size_t k = 0; k < n; ++k) {
-      if (!implicit_active_[k]) continue;
-      const long pk = implicit_prev_index_[size_t(i_.id[k])];
-      bool ok = pk >= 0;
-      for (long j = -reach; j <= reach && ok; ++j) {
-        // now: the ion j places away drifted j places away then; then: likewise now
-        const long m = long(k) + j;
-        if (m >= 0 && m < long(n) && i_.flag[size_t(m)] != std::uint8_t(Flag::Boundary)) {
-          const long pm = implicit_active_[size_t(m)] ? implicit_prev_index_[size_t(i_.id[size_t(m)])] : -1;
-          ok = pm >= 0 && pm - pk == j;
-        }
-        const long q = pk + j;
-        if (ok && q >= 0 && q < long(implicit_ids_.size()) && implicit_ids_[size_t(q)] >= 0) {
-          const long cq = implicit_index_[size_t(implicit_ids_[size_t(q)])];
-          ok = cq >= 0 && cq - long(k) == j && implicit_active_[size_t(cq)];
-        }
+    same_ions = ids_[k] == (active_[k] ? i.id[k] : -1);
+  history_ok_.assign(n, 1);
+  if (same_ions) return;
+  long max_id = 0;  // id -> index, then and now
+  for (long id : i.id) max_id = std::max(max_id, id);
+  for (long id : ids_) max_id = std::max(max_id, id);
+  prev_index_.assign(size_t(max_id + 1), -1);
+  for (size_t k = 0; k < ids_.size(); ++k)
+    if (ids_[k] >= 0) prev_index_[size_t(ids_[k])] = long(k);
+  index_.assign(size_t(max_id + 1), -1);
+  for (size_t k = 0; k < n; ++k)
+    if (i.id[k] >= 0) index_[size_t(i.id[k])] = long(k);
+  const long reach = std::max(implicit_.half_width(), 8);
+  for (size_t k = 0; k < n; ++k) {
+    if (!active_[k]) continue;
+    const long pk = prev_index_[size_t(i.id[k])];
+    bool ok = pk >= 0;
+    for (long j = -reach; j <= reach && ok; ++j) {
+      // now: the ion j places away drifted j places away then; then: likewise now
+      const long m = long(k) + j;
+      if (m >= 0 && m < long(n) && i.flag[size_t(m)] != std::uint8_t(Flag::Boundary)) {
+        const long pm = active_[size_t(m)] ? prev_index_[size_t(i.id[size_t(m)])] : -1;
+        ok = pm >= 0 && pm - pk == j;
       }
-      implicit_history_ok_[k] = ok ? 1 : 0;
+      const long q = pk + j;
+      if (ok && q >= 0 && q < long(ids_.size()) && ids_[size_t(q)] >= 0) {
+        const long cq = index_[size_t(ids_[size_t(q)])];
+        ok = cq >= 0 && cq - long(k) == j && active_[size_t(cq)];
+      }
     }
-    implicit_.invalidate();  // a Jacobian of an earlier step serves only the same ions
-    implicit_ids_.resize(n);
-    for (size_t k = 0; k < n; ++k) implicit_ids_[k] = implicit_active_[k] ? i_.id[k] : -1;
+    history_ok_[k] = ok ? 1 : 0;
   }
+  implicit_.invalidate();  // a Jacobian of an earlier step serves only the same ions
+  ids_.resize(n);
+  for (size_t k = 0; k < n; ++k) ids_[k] = active_[k] ? i.id[k] : -1;
+}
+
+// the field's and the positions' response, read only when J is assembled: cloud and
+// envelope ions their own Phi n and displacement; boundary ions as they are built
+// (boundary_rule): its position map, the edge ion's field times field_scale (envelope
+// mode: from rho_n alone, no response)
+void SphSolver::ImplicitStepper::map_responses(const SphSolver& s) {
+  const Ions& i = s.i_;
+  const size_t n = i.size();
+  source_.resize(n);
+  factor_.resize(n);
+  position_.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    source_[k] = long(k);
+    factor_[k] = i.flux[k];
+    position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
+    if (i.flag[k] != std::uint8_t(Flag::Boundary)) continue;
+    const BoundaryRule r = s.boundary_rule(k);
+    position_[k] = r.position;
+    source_[k] = long(r.edge);
+    factor_[k] = i.flux[r.edge] * r.field_scale;
+  }
+}
+
+// The ions' displacement over dt, eq. (26) with the drift implicit about the state of the
+// step's start (implicit_drift.hpp): SBDF2 with the last step's rate (v_prev) and
+// displacement (dz_prev); backward Euler where that history does not hold (mark_history).
+void SphSolver::ImplicitStepper::drift_ions(SphSolver& s, double dt) {
+  Ions& i = s.i_;
+  const size_t n = i.size();
+  mark_history(s);
   // Backward Euler instead of SBDF2 on the first step and the first after another mode, and
   // after a step more than twice the last (variable-step BDF2 is zero-stable for
   // dt/dt_prev < 1 + 2^1/2 only: frames every few steps cut steps short)
   constexpr double kMaxStepRatio = 2.0;
-  const bool bdf2 = implicit_history_ && cfg_.integrator == Integrator::Kdk && dt_prev_ > 0.0 &&
-                    dt <= kMaxStepRatio * dt_prev_;
-  const DriftInputs din = drift_inputs();
-  // the field's and the positions' response, read only when J is assembled: cloud and
-  // envelope ions their own Phi n and displacement; boundary ions as they are built
-  // (boundary_rule): its position map, the edge ion's field times field_scale (envelope
-  // mode: from rho_n alone, no response)
-  if (implicit_.will_assemble(n, cfg_.jacobian_reuse)) {
-    implicit_source_.resize(n);
-    implicit_factor_.resize(n);
-    implicit_position_.resize(n);
-    for (size_t k = 0; k < n; ++k) {
-      implicit_source_[k] = long(k);
-      implicit_factor_[k] = i_.flux[k];
-      implicit_position_[k] = {{long(k), long(k)}, {1.0, 0.0}};
-      if (i_.flag[k] != std::uint8_t(Flag::Boundary)) continue;
-      const BoundaryRule r = boundary_rule(k);
-      implicit_position_[k] = r.position;
-      implicit_source_[k] = long(r.edge);
-      implicit_factor_[k] = i_.flux[r.edge] * r.field_scale;
-    }
-  }
-  ImplicitDriftState st{&i_.z,    &i_.h,     &i_.flux,  &i_.B,
-                        &i_.mass, &i_.rho_i, &i_.rho_n, &implicit_active_};
-  st.field_source = &implicit_source_;
-  st.field_factor = &implicit_factor_;
-  st.position_map = &implicit_position_;
-  if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev_ : 0.0, i_.v, i_.v_prev, i_.dz_prev,
-                      implicit_dz_, cfg_.jacobian_reuse, &implicit_history_ok_))
-    throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(time()) +
-                      " (dt~ = " + fmt(dt * to_tilde_time_) + "): the step is too long for "
+  const double dt_prev = s.dt_prev_;
+  const bool bdf2 = history_ && kdk_ && dt_prev > 0.0 && dt <= kMaxStepRatio * dt_prev;
+  const DriftInputs din = s.drift_inputs();
+  if (implicit_.will_assemble(n, s.cfg_.jacobian_reuse)) map_responses(s);
+  ImplicitDriftState st{&i.z, &i.h, &i.flux, &i.B, &i.mass, &i.rho_i, &i.rho_n, &active_};
+  st.field_source = &source_;
+  st.field_factor = &factor_;
+  st.position_map = &position_;
+  if (!implicit_.step(st, din, dt, bdf2 ? dt / dt_prev : 0.0, i.v, i.v_prev, i.dz_prev, dz_,
+                      s.cfg_.jacobian_reuse, &history_ok_))
+    throw StepTooLong("sph: the implicit drift's system is singular at t~ = " + fmt(s.time()) +
+                      " (dt~ = " + fmt(dt * s.to_tilde_time_) + "): the step is too long for "
                       "its linearisation");
-  i_.v_prev = i_.v;
+  i.v_prev = i.v;
   for (size_t k = 0; k < n; ++k) {
-    i_.z[k] += implicit_dz_[k];
-    i_.dz_prev[k] = implicit_dz_[k];
+    i.z[k] += dz_[k];
+    i.dz_prev[k] = dz_[k];
   }
+}
+
+std::string SphSolver::ImplicitStepper::oscillation_cause(const SphConfig& c,
+                                                          const std::string& place,
+                                                          const std::string& edge) const {
+  const std::string hint =
+      c.jacobian_reuse > 1 ? " or take a fresh drift Jacobian every step (sph_jacobian_reuse = 1; "
+                             "now " + std::to_string(c.jacobian_reuse) + ")"
+                           : std::string();
+  return unlimited_drift_cause("implicit", c, hint, place, edge);
+}
+
+void SphSolver::ImplicitStepper::save_arrays(SolverState& st) const {
+  st.arrays.emplace_back("implicit_jacobian", implicit_.saved());  // the kept J
+  st.arrays.emplace_back("implicit_ids", std::vector<double>(ids_.begin(), ids_.end()));
+}
+
+void SphSolver::ImplicitStepper::save_scalars(SolverState& st) const {
+  st.scalars.emplace_back("implicit_history", history_ ? 1.0 : 0.0);
+}
+
+void SphSolver::ImplicitStepper::restore(const SolverState& st) {
+  history_ = st.scalar("implicit_history") != 0.0;
+  if (!implicit_.restore(st.array("implicit_jacobian")))
+    throw std::runtime_error("sph snapshot: the array 'implicit_jacobian' is malformed");
+  const std::vector<double>& ids = st.array("implicit_ids");
+  ids_.assign(ids.size(), 0);
+  for (size_t k = 0; k < ids.size(); ++k) ids_[k] = long(ids[k]);
 }
 
 }  // namespace adl::sph

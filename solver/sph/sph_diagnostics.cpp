@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/sph/density.hpp"
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/neighbours.hpp"
 #include "solver/sph/sph_common.hpp"
 
@@ -38,31 +39,49 @@ std::string SphSolver::oscillation_message() const {
       near_edge ? "; next to the edge: if that does not help, the edge treatment "
                   "(sph_edge_ions, sph_boundary_field, sph_boundary_spacing; docs/stability.md)"
                 : "";
-  std::string cause;
-  if (max_diffusion_ratio_ > 1.0) {
-    cause = "the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
-            " x its explicit limit h^2/2D: use sph_timestep=implicit, rkl2 or diffusion" + place;
-  } else if (cfg_.timestep == TimestepMode::Implicit || cfg_.timestep == TimestepMode::Rkl2) {
-    const bool kept_jacobian = cfg_.timestep == TimestepMode::Implicit && cfg_.jacobian_reuse > 1;
-    cause = std::string("the drift is ") +
-            (cfg_.timestep == TimestepMode::Implicit ? "implicit" : "super-time-stepped") +
-            " (no h^2/2D limit), so the hydrodynamic step (sph_courant = " + fmt(cfg_.courant) +
-            ") or the discretisation rings: lower sph_courant" +
-            (kept_jacobian ? " or take a fresh drift Jacobian every step (sph_jacobian_reuse = 1; "
-                             "now " + std::to_string(cfg_.jacobian_reuse) + ")"
-                           : std::string()) +
-            place + edge;
-  } else {
-    cause = "the drift kept within its limit, so the hydrodynamic step (sph_courant = " +
-            fmt(cfg_.courant) + ") is beyond the neutrals' leapfrog limit: lower sph_courant" +
-            place + edge;
-  }
+  const std::string cause = stepper_->oscillation_cause(cfg_, place, edge);
   return "sph: unstable step at t~ = " + fmt(time()) + " (step " + std::to_string(steps_) +
          "): the field of ion " + std::to_string(id) + " has overshot back and forth " +
          std::to_string(oscillation_.steps()) + " steps in a row, growing x" +
          fmt(oscillation_.growth()) + " (last change " + fmt(oscillation_.relative_change()) +
          " of B); " + cause;
 }
+
+// The collapsing-step stop: the step against the first, and why: an explicit drift beyond
+// its limit, a collapsing layer, or else the fastest ion (the particle that sets the step).
+std::string SphSolver::collapse_message(double dt_now, const std::string& name) const {
+  const double rho_c = central_density() * cfg_.code.density / cfg_.tilde.density;
+  const double max_ratio = stepper_->max_diffusion_ratio();
+  std::string cause;
+  if (max_ratio > 1.0) {
+    cause = "; the drift was stepped at up to " + fmt(max_ratio) +
+            " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
+            "sph_timestep=implicit, rkl2 or diffusion";
+  } else if (std::abs(rho_c / rho_c_first_ - 1.0) > 0.01) {
+    cause = ": the layer is collapsing (see docs/sph.md)";
+  } else {  // not the layer: name the particle that sets the step
+    size_t fastest = 0;
+    double rate = -1.0;
+    for (size_t k = 0; k < i_.size(); ++k)
+      if (is_cloud(i_.flag[k]) && std::abs(i_.v[k]) / i_.h[k] > rate)
+        rate = std::abs(i_.v[k]) / i_.h[k], fastest = k;
+    const double to_z = cfg_.code.length / cfg_.tilde.length;
+    cause = " (unchanged): not a collapse; the fastest ion, " +
+            std::to_string(i_.id[fastest]) + " (cloud ion " +
+            std::to_string(cloud_rank_from_edge(i_.id[fastest])) +
+            " from the layer's edge) at z~ = " + fmt(i_.z[fastest] * to_z) +
+            ", drifts at " + fmt(std::abs(i_.v[fastest]) / cfg_.sound_speed) +
+            " a (the neutrals end at z~ = +-" +
+            fmt(std::max(std::abs(n_.z.front()), std::abs(n_.z.back())) * to_z) + ")";
+  }
+  return "sph: the time step fell to " + fmt(dt_now * to_tilde_time_) + " t~, " +
+         fmt(dt_now / dt_first_) + " of the first step (sph_min_dt_ratio = " +
+         fmt(cfg_.min_dt_ratio) + "), limited by " + name + ", at t~ = " + fmt(time()) +
+         " after " + std::to_string(steps_) + " steps; central density " + fmt(rho_c_first_) +
+         " -> " + fmt(rho_c) + " (tilde)" + cause;
+}
+
+long SphSolver::drift_stages() const { return stepper_->stages(); }
 
 double SphSolver::neutral_mass() const {
   double s = 0.0;
@@ -161,7 +180,7 @@ Diagnostics SphSolver::diagnostics() const {
       {"dt_sound", cfg_.courant * terms_.sound * to_tilde_time_},
       {"dt_magnetosonic", cfg_.courant * terms_.magnetosonic * to_tilde_time_},
       {"dt_diffusion", cfg_.courant * terms_.diffusion * to_tilde_time_},
-      {"rkl2_stages", double(rkl2_stages_)},  // rkl2 mode: drift stages over all steps
+      {"rkl2_stages", double(drift_stages())},  // rkl2 mode: drift stages over all steps
       {"rejected_steps", double(rejected_steps_)},  // rkl2 steps retried with half the step
   };
   energy_->add_diagnostics(*this, d);  // energy equation: temperatures, energies

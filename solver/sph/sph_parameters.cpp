@@ -1,4 +1,4 @@
-#include "solver/sph/sph_solver.hpp"
+#include "solver/sph/ion_stepper.hpp"
 
 #include <string>
 #include <vector>
@@ -30,7 +30,7 @@ std::vector<std::string> SphSolver::update_parameters(const Params& p,
       cfg_.thermal = fresh.thermal, cfg_.thermal.gamma = gamma_now;  // cooling terms at once
     else not_applied.push_back(name);
   }
-  if (!changed.empty()) implicit_.invalidate();  // the drift's Jacobian is of the old values
+  if (!changed.empty()) stepper_->invalidate();  // the drift's Jacobian is of the old values
   // The t~ clock keeps the units of the run's start (to_tilde_time_ is not changed), so a
   // change of gamma_ad or ion_c speeds the diffusion up in physical time, as it should.
   return not_applied;

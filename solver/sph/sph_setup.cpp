@@ -1,4 +1,4 @@
-#include "solver/sph/sph_solver.hpp"
+#include "solver/sph/ion_stepper.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +15,10 @@ namespace adl::sph {
 
 SphSolver::SphSolver(const Params& params) : SphSolver(SphConfig::from(params)) {}
 
+SphSolver::~SphSolver() = default;
+
 SphSolver::SphSolver(const SphConfig& config)
-    : cfg_(config), energy_(Thermodynamics::make(cfg_)) {
+    : cfg_(config), stepper_(IonStepper::make(cfg_)), energy_(Thermodynamics::make(cfg_)) {
   to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
   set_particle_threads(cfg_.threads);
   set_up();

@@ -1,4 +1,4 @@
-#include "solver/sph/sph_solver.hpp"
+#include "solver/sph/ion_stepper.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -43,8 +43,7 @@ SolverState SphSolver::snapshot() const {
   st.arrays.emplace_back("n_id", as_doubles(n_.id));
   st.arrays.emplace_back("i_flag", as_doubles(i_.flag));
   st.arrays.emplace_back("i_id", as_doubles(i_.id));
-  st.arrays.emplace_back("implicit_jacobian", implicit_.saved());  // implicit mode's kept J
-  st.arrays.emplace_back("implicit_ids", std::vector<double>(implicit_ids_.begin(), implicit_ids_.end()));
+  stepper_->save_arrays(st);  // the implicit drift's kept J and its ions
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
@@ -67,8 +66,8 @@ SolverState SphSolver::snapshot() const {
                 {"term_sound", terms_.sound},
                 {"term_magnetosonic", terms_.magnetosonic},
                 {"term_diffusion", terms_.diffusion},
-                {"term_paper_mode", terms_.paper_mode ? 1.0 : 0.0},
-                {"implicit_history", implicit_history_ ? 1.0 : 0.0}};
+                {"term_paper_mode", terms_.paper_mode ? 1.0 : 0.0}};
+  stepper_->save_scalars(st);  // implicit_history
   return st;
 }
 
@@ -115,10 +114,7 @@ void SphSolver::restore(const SolverState& st) {
   terms_.magnetosonic = st.scalar("term_magnetosonic");
   terms_.diffusion = st.scalar("term_diffusion");
   terms_.paper_mode = st.scalar("term_paper_mode") != 0.0;
-  implicit_history_ = st.scalar("implicit_history") != 0.0;
-  if (!implicit_.restore(st.array("implicit_jacobian")))
-    throw std::runtime_error("sph snapshot: the array 'implicit_jacobian' is malformed");
-  from_doubles(st.array("implicit_ids"), implicit_ids_);
+  stepper_->restore(st);  // the implicit drift's fields
 }
 
 }  // namespace adl::sph

@@ -1,6 +1,6 @@
 #pragma once
 // Two-fluid SPH of the self-gravitating magnetised layer (paper section 3, Fig. 3),
-// isothermal. Neutral and ion particles, N/2 each; code units inside ([l] = 200 AU,
+// isothermal or with the energy equation (eq. 28; thermodynamics.hpp). Neutral and ion particles, N/2 each; code units inside ([l] = 200 AU,
 // [t] = 1e3 yr, G = mu0 = 1), tilde units (eq. 15) at the interface.
 // One evaluation of the state (compute_state):
 //   sort both species (neighbours.hpp) -> neutral density and h (density.hpp)
@@ -9,6 +9,8 @@
 //   -> neutral velocity at the ions and drift eq. (24)/(23) -> ion velocity eq. (26)
 //   -> drift at the neutrals (Neville), drag gamma rho_i v_d, pressure + viscosity,
 //      gravity eq. (25) -> boundary extrapolation -> time-step terms eq. (27).
+// One step (step): the neutrals by kick-drift-kick (or the simple scheme), the ions by the
+// stepper of sph_timestep (ion_stepper.hpp), closed by one evaluation.
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -17,7 +19,6 @@
 
 #include "solver/params.hpp"
 #include "solver/physics/thermal.hpp"
-#include "solver/physics/rkl2.hpp"
 #include "solver/sph/implicit_drift.hpp"
 #include "solver/solver.hpp"
 #include "solver/sph/integrator.hpp"
@@ -87,7 +88,8 @@ struct LayerEnergy {
 };
 
 // A step that loses a quarter of the ions at once (a drift step too long for its RKL2
-// stages); advance_to retries it with half the step (rkl2 mode).
+// stages) or whose implicit system is singular; advance_to retries it with half the step
+// (rkl2 and implicit modes).
 struct StepTooLong : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -103,6 +105,7 @@ class SphSolver final : public Solver {
  public:
   explicit SphSolver(const Params& params);
   explicit SphSolver(const SphConfig& config);
+  ~SphSolver() override;
   std::string name() const override { return "sph"; }
   void advance_to(double t_tilde) override;
   double time() const override { return t_ * to_tilde_time_; }
@@ -129,7 +132,7 @@ class SphSolver final : public Solver {
   const TimestepTerms& timestep_terms() const { return terms_; }
   const SphConfig& config() const { return cfg_; }
   long steps() const { return steps_; }
-  long drift_stages() const { return rkl2_stages_; }  // rkl2 mode: RKL2 stages, all steps
+  long drift_stages() const;  // rkl2 mode: RKL2 stages, all steps
   long relax_steps() const { return relax_steps_; }
   double time_code() const { return t_; }
 
@@ -150,22 +153,27 @@ class SphSolver final : public Solver {
   double temperature_of(double u) const;  // K
 
  private:
+  // the ions' drift over a step, one stepper per sph_timestep (ion_stepper.hpp)
+  class IonStepper;
+  class ExplicitStepper;
+  class Rkl2Stepper;
+  class ImplicitStepper;
+
+  // set-up (sph_setup.cpp)
   void set_up();
   void relax();
-  void compute_state();           // sort, then all of the below
+
+  // one evaluation of the state, the pipeline above (sph_state.cpp)
+  void compute_state();  // sort, then all of the below
+  void sort_species();
   void compute_neutral_density();
   void compute_ion_state();
   DriftInputs drift_inputs() const;  // eq. (24)/(23) settings of the drift
-  // one species' columns in code units, for neutral_table() and ion_table()
-  struct TableColumns {
-    const std::vector<double>&z, &rho, &B, &vd, &v, &mass, &h, &rho_i;
-    const std::vector<std::uint8_t>& flag;
-    const std::vector<long>& id;
-  };
-  ParticleTable table_in_tilde_units(const TableColumns& columns) const;
   void compute_neutral_forces();
   void compute_timestep_terms();
-  void sort_species();
+  void check_finite() const;
+
+  // boundary ions (boundaries.cpp)
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
   // How boundary ion k is built, for rebuild_boundary_ions, extrapolate_boundary_field and
@@ -182,17 +190,36 @@ class SphSolver final : public Solver {
     double field_scale = 0.0;
   };
   BoundaryRule boundary_rule(size_t k) const;
-  std::string oscillation_message() const;  // the unstable-step stop, with its cause
-  long cloud_rank_from_edge(long id) const;  // 1 = outermost cloud ion; -1: not a cloud ion
-  void check_finite() const;
-  // the step the criteria allow (rkl2 mode: hydrodynamic terms only) and its limiter
+
+  // the step (sph_step.cpp)
+  // the step the stepper's criteria allow and its limiter
   double allowed_step(std::string* name) const;
-  // rkl2 mode: the ion drift dz/dt = v_d(z) over dt by RKL2 with the neutrals held
-  void drift_ions_rkl2(double dt);
-  // implicit mode: the ion displacement over dt, the drift linearised backward Euler
-  void drift_ions_implicit(double dt);
+  double start_step(double dt_max);  // the step's size and its guards
+  // the neutrals: kick-drift-kick, opening half (u over dt too) and closing kick; the
+  // paper's simple scheme
+  void open_kick_drift(double dt);
+  void close_kick(double dt);
+  void euler_neutrals(double dt);
+  void check_step_budget(double target, double t_tilde) const;  // sph_max_steps
+  void step_with_retries(double dt_cap);  // a StepTooLong step again at half the step
+  void check_step_health();               // unstable or collapsing steps stop the run
+
+  // diagnostics (sph_diagnostics.cpp)
+  // one species' columns in code units, for neutral_table() and ion_table()
+  struct TableColumns {
+    const std::vector<double>&z, &rho, &B, &vd, &v, &mass, &h, &rho_i;
+    const std::vector<std::uint8_t>& flag;
+    const std::vector<long>& id;
+  };
+  ParticleTable table_in_tilde_units(const TableColumns& columns) const;
+  std::string oscillation_message() const;  // the unstable-step stop, with its cause
+  // the collapsing-step stop (dt_now under sph_min_dt_ratio of the first), with its cause
+  std::string collapse_message(double dt_now, const std::string& limiter) const;
+  long cloud_rank_from_edge(long id) const;  // 1 = outermost cloud ion; -1: not a cloud ion
 
   SphConfig cfg_;
+  std::unique_ptr<IonStepper> stepper_;     // chosen by sph_timestep
+  std::unique_ptr<Thermodynamics> energy_;  // isothermal or the energy equation (eq. 28)
   Neutrals n_;
   Ions i_;
   double t_ = 0.0, dt_prev_ = 0.0;
@@ -207,37 +234,29 @@ class SphSolver final : public Solver {
   long entered_envelope_ = 0;
   double escaped_flux_ = 0.0;
   double rho_floor_ = 0.0;
-  std::unique_ptr<Thermodynamics> energy_;  // isothermal or the energy equation (eq. 28)
   // work space, allocated once
   std::vector<size_t> perm_;
   std::vector<char> keep_;
   Ions padded_;
   size_t boundary_ions_per_side_ = 0;
   std::vector<double> scratch_;
-  // rkl2 mode work space (allocated once, reused every step)
-  rkl2::Workspace rkl2_work_;
-  std::vector<double> rkl2_z_;      // drifting-ion (cloud + envelope) positions
-  std::vector<long> rkl2_slot_;     // ion id -> index into rkl2_z_ (-1: not drifting)
-  long rkl2_stages_ = 0;
-  // implicit mode work space
-  ImplicitDrift implicit_;
-  std::vector<double> implicit_dz_;
-  bool implicit_history_ = false;  // the last step was an implicit one (BDF2 has its data)
-  std::vector<std::uint8_t> implicit_active_;
-  std::vector<long> implicit_source_;   // whose field each ion's field follows
-  std::vector<double> implicit_factor_;
-  std::vector<PositionMap> implicit_position_;  // whose displacements each ion's follows
-  std::vector<long> implicit_ids_;              // ion ids (-1: not drifting) at the last step
-  std::vector<long> implicit_prev_index_;       // ion id -> its index at the last step (-1)
-  std::vector<long> implicit_index_;            // ion id -> its index now (-1)
-  std::vector<std::uint8_t> implicit_history_ok_;  // per ion: the last step's rate is history
   OscillationWatch oscillation_;  // growing step-to-step overshoot of B (unstable drift)
-  double max_diffusion_ratio_ = 0.0;  // largest explicit drift step / (h^2/2D) so far
   long step_escaped_ = 0, step_ions_ = 0;  // escaped count and cloud ions at the step's start
-  long rejected_steps_ = 0;                // rkl2 steps retried with half the step
-  Neutrals saved_n_;                       // the state before an rkl2 step, for a retry
-  Ions saved_i_;
+  long rejected_steps_ = 0;                // steps retried with half the step
   double step_dt_ = 0.0;
+  // The state a retried step starts again from (step_with_retries): saved before the step,
+  // restored after a StepTooLong; its arrays keep their capacity (no allocation once sized).
+  struct Checkpoint {
+    Neutrals n;
+    Ions i;
+    long escaped = 0, entered_envelope = 0;
+    size_t bared = 0;
+    double escaped_flux = 0.0, radiated = 0.0, boundary_work = 0.0;
+    TimestepTerms terms;
+    void save(const SphSolver& s);
+    void restore(SphSolver& s) const;
+  };
+  Checkpoint checkpoint_;
 };
 
 }  // namespace adl::sph

@@ -1,4 +1,4 @@
-#include "solver/sph/sph_solver.hpp"
+#include "solver/sph/ion_stepper.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -126,7 +126,8 @@ void SphSolver::compute_timestep_terms() {
   // time-step terms, eq. (27) (+ the diffusion-mode limits)
   TimestepTerms t;
   const std::vector<double>& c_n = energy_->sound_speed();  // energy equation: per particle
-  t.paper_mode = cfg_.timestep == TimestepMode::Paper;
+  const StepLimits& limits = stepper_->limits();
+  t.paper_mode = limits.alfven_ion;
   for (size_t k = 0; k < n_.size(); ++k) {
     const double h = n_.h[k];
     if (n_.v[k] != 0.0) t.include(t.velocity, h / std::abs(n_.v[k]));
@@ -141,11 +142,11 @@ void SphSolver::compute_timestep_terms() {
     const double B2 = i_.B[k] * i_.B[k];
     // rkl2: the drift part of eq. (26) is advanced by the RKL2 stages (bounded by the diffusion
     // limit), so only the neutral velocity at the ion limits the hydrodynamic step
-    const double v_ion = cfg_.timestep == TimestepMode::Rkl2 ? i_.v_neutral[k] : i_.v[k];
+    const double v_ion = limits.carry_only ? i_.v_neutral[k] : i_.v[k];
     if (v_ion != 0.0) t.include(t.velocity, h / std::abs(v_ion));
     const double cs = std::max(c_i[k], 0.0);
     t.include(t.magnetosonic, i_.h_cross[k] / std::sqrt(cs * cs + B2 / (kMu0 * i_.rho_n[k])));
-    if (cfg_.timestep == TimestepMode::Paper) {
+    if (limits.alfven_ion) {
       t.include(t.alfven_ion, h / std::sqrt(B2 / (kMu0 * i_.rho_i[k])));
     } else {
       if (cfg_.drift && B2 > 0.0) {

@@ -1,22 +1,21 @@
-#include "solver/sph/sph_solver.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "solver/sph/integrator.hpp"
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/sph_common.hpp"
 
 namespace adl::sph {
 
 double SphSolver::allowed_step(std::string* name) const {
-  if (cfg_.timestep == TimestepMode::Rkl2 || cfg_.timestep == TimestepMode::Courant ||
-      cfg_.timestep == TimestepMode::Implicit)
-    return cfg_.courant * terms_.hydrodynamic(name);
+  if (stepper_->limits().hydrodynamic) return cfg_.courant * terms_.hydrodynamic(name);
   return cfg_.courant * terms_.smallest(name);
 }
 
-double SphSolver::step(double dt_max) {
+// the step of the criteria, or dt_max if smaller; the escape guard's counts
+double SphSolver::start_step(double dt_max) {
   std::string name;
   double dt = allowed_step(&name);
   limiter_ = name;
@@ -27,158 +26,112 @@ double SphSolver::step(double dt_max) {
   step_dt_ = dt;
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::runtime_error("sph: the time step is " + fmt(dt) + " (limited by " + name + ")");
-  // the explicit drift's step against its limit h^2/2D, at the state it starts from (rkl2
-  // sub-steps the drift, so its ratio does not count)
-  if (cfg_.drift && cfg_.timestep != TimestepMode::Rkl2 &&
-      cfg_.timestep != TimestepMode::Implicit && std::isfinite(terms_.diffusion))
-    max_diffusion_ratio_ = std::max(max_diffusion_ratio_, dt / terms_.diffusion);
+  return dt;
+}
+
+void SphSolver::open_kick_drift(double dt) {
+  for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
+  drift(n_.z, n_.v_half, dt);
+  energy_->advance(n_, cfg_, dt);  // rates of the step's start
+}
+
+// before the closing evaluation: the predicted full-step velocity for the velocity-dependent
+// terms (viscosity, eq. 26); after it: the step's
+void SphSolver::close_kick(double dt) {
+  for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
+}
+
+void SphSolver::euler_neutrals(double dt) {
+  kick(n_.v, n_.acc, dt);
+  drift(n_.z, n_.v, dt);
+  energy_->advance(n_, cfg_, dt);
+}
+
+double SphSolver::step(double dt_max) {
+  const double dt = start_step(dt_max);
   energy_->begin_step(n_);
-  if (cfg_.timestep == TimestepMode::Rkl2) {
-    // Lie splitting: (1) hydrodynamics over dt, kick-drift-kick neutrals, the ions carried by
-    // the neutral velocity at the ions (eq. 26 first term, AB2; v_prev holds its last value);
-    // (2) the ambipolar drift over dt by RKL2 with the neutrals held; the closing evaluation
-    // gives the accelerations of the next step.
-    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
-    drift(n_.z, n_.v_half, dt);
-    energy_->advance(n_, cfg_, dt);  // rates of the step's start
-    if (cfg_.integrator == Integrator::Kdk) drift_ab2(i_.z, i_.v_neutral, i_.v_prev, dt, dt_prev_);
-    else drift(i_.z, i_.v_neutral, dt);
-    i_.v_prev = i_.v_neutral;
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-    if (cfg_.drift) {
-      // the ion state at the carried positions starts the drift; the neutral forces are
-      // evaluated once, after it
-      sort_species();
-      compute_neutral_density();
-      compute_ion_state();
-      drift_ions_rkl2(dt);
-    }
-    compute_state();
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-  } else if (cfg_.timestep == TimestepMode::Implicit) {
-    // kick-drift-kick neutrals; the ions by SBDF2 with the drift's Jacobian J implicit
-    // (drift_ions_implicit, implicit_drift.hpp; backward Euler where there is no history),
-    // eq. (26)'s carry by the neutral velocity at the ions in the explicit part
-    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
-    drift(n_.z, n_.v_half, dt);
-    energy_->advance(n_, cfg_, dt);  // rates of the step's start
-    drift_ions_implicit(dt);
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-    compute_state();
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-  } else if (cfg_.integrator == Integrator::Kdk) {
-    // kick-drift-kick for the neutrals; Adams-Bashforth 2 for the ion positions
-    for (size_t k = 0; k < n_.size(); ++k) n_.v_half[k] = n_.v[k] + 0.5 * dt * n_.acc[k];
-    drift(n_.z, n_.v_half, dt);
-    energy_->advance(n_, cfg_, dt);  // rates of the step's start
-    drift_ab2(i_.z, i_.v, i_.v_prev, dt, dt_prev_);
-    i_.v_prev = i_.v;
-    // predicted full-step velocity for the velocity-dependent terms (viscosity, eq. 26)
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-    compute_state();  // sorts every array, v_half included
-    for (size_t k = 0; k < n_.size(); ++k) n_.v[k] = n_.v_half[k] + 0.5 * dt * n_.acc[k];
-  } else {
-    kick(n_.v, n_.acc, dt);
-    drift(n_.z, n_.v, dt);
-    energy_->advance(n_, cfg_, dt);
-    i_.v_prev = i_.v;
-    drift(i_.z, i_.v, dt);
-    compute_state();
-  }
-  const bool kdk = cfg_.timestep == TimestepMode::Rkl2 ||
-                   cfg_.timestep == TimestepMode::Implicit || cfg_.integrator == Integrator::Kdk;
-  energy_->end_step(n_, dt, kdk);
-  implicit_history_ = cfg_.timestep == TimestepMode::Implicit;  // dz_prev, v_prev hold its data
+  stepper_->advance(*this, dt);
+  energy_->end_step(n_, dt, stepper_->kick_drift_kick());
+  stepper_->step_done();
   t_ += dt;
   dt_prev_ = dt;
   ++steps_;
   return dt;
 }
 
+// sph_max_steps reached, or (every 256 steps) predicted: stop early with the cause rather
+// than grind
+void SphSolver::check_step_budget(double target, double t_tilde) const {
+  if (steps_ >= cfg_.max_steps) {
+    std::string name;
+    allowed_step(&name);
+    throw std::runtime_error("sph: reached sph_max_steps = " + std::to_string(cfg_.max_steps) +
+                             " at t~ = " + fmt(time()) + "; the step is limited by " + name +
+                             " (sph_timestep=diffusion removes the ion Alfven limit)");
+  }
+  if (steps_ % 256 != 0) return;
+  std::string name;
+  const double dt = allowed_step(&name);
+  const double needed = (target - t_) / dt;
+  if (double(steps_) + needed > 1.05 * double(cfg_.max_steps))
+    throw std::runtime_error("sph: reaching t~ = " + fmt(t_tilde) + " needs about " +
+                             fmt(double(steps_) + needed) + " steps, more than sph_max_steps = " +
+                             std::to_string(cfg_.max_steps) + "; the step is limited by " +
+                             name + " (dt = " + fmt(dt * to_tilde_time_) + " t~)");
+}
+
+void SphSolver::Checkpoint::save(const SphSolver& s) {
+  n = s.n_, i = s.i_;
+  escaped = s.escaped_, entered_envelope = s.entered_envelope_, bared = s.bared_.size();
+  escaped_flux = s.escaped_flux_, radiated = s.radiated(), boundary_work = s.boundary_work();
+  terms = s.terms_;
+}
+
+void SphSolver::Checkpoint::restore(SphSolver& s) const {
+  s.n_ = n, s.i_ = i;
+  s.escaped_ = escaped, s.entered_envelope_ = entered_envelope, s.bared_.resize(bared);
+  s.escaped_flux_ = escaped_flux, s.energy_->set_books(radiated, boundary_work);
+  s.terms_ = terms;
+}
+
+// a step that loses a quarter of the ions (or whose implicit system is singular) is taken
+// again from the checkpoint with half the step, up to 10 times
+void SphSolver::step_with_retries(double dt_cap) {
+  checkpoint_.save(*this);
+  for (int attempt = 0;; ++attempt) {
+    try {
+      step(dt_cap);
+      return;
+    } catch (const StepTooLong&) {
+      if (attempt >= 10) throw;
+      checkpoint_.restore(*this);
+      stepper_->invalidate();
+      dt_cap = 0.5 * step_dt_;
+      ++rejected_steps_;
+    }
+  }
+}
+
+void SphSolver::check_step_health() {
+  // an unstable ambipolar step shows as B overshooting back and forth, more every step
+  oscillation_.observe(i_.id, i_.B, i_.flag);
+  if (oscillation_.unstable()) throw std::runtime_error(oscillation_message());
+  // a collapsing step is a failing run: stop with the cause instead of grinding on
+  std::string name;
+  const double dt_now = allowed_step(&name);
+  if (dt_first_ <= 0.0) dt_first_ = dt_now;
+  if (dt_now < cfg_.min_dt_ratio * dt_first_)
+    throw std::runtime_error(collapse_message(dt_now, name));
+}
+
 void SphSolver::advance_to(double t_tilde) {
   const double target = t_tilde / to_tilde_time_;
   while (t_ < target * (1.0 - 1e-14)) {
-    if (steps_ >= cfg_.max_steps) {
-      std::string name;
-      allowed_step(&name);
-      throw std::runtime_error("sph: reached sph_max_steps = " + std::to_string(cfg_.max_steps) +
-                               " at t~ = " + fmt(time()) + "; the step is limited by " + name +
-                               " (sph_timestep=diffusion removes the ion Alfven limit)");
-    }
-    if (steps_ % 256 == 0) {  // predicted cost: stop early with the cause rather than grind
-      std::string name;
-      const double dt = allowed_step(&name);
-      const double needed = (target - t_) / dt;
-      if (double(steps_) + needed > 1.05 * double(cfg_.max_steps))
-        throw std::runtime_error("sph: reaching t~ = " + fmt(t_tilde) + " needs about " +
-                                 fmt(double(steps_) + needed) + " steps, more than sph_max_steps = " +
-                                 std::to_string(cfg_.max_steps) + "; the step is limited by " +
-                                 name + " (dt = " + fmt(dt * to_tilde_time_) + " t~)");
-    }
-    if (cfg_.timestep != TimestepMode::Rkl2 && cfg_.timestep != TimestepMode::Implicit) {
-      step(target - t_);
-    } else {  // a step that loses a quarter of the ions is retried with half the step
-      saved_n_ = n_, saved_i_ = i_;
-      const long escaped0 = escaped_, envelope0 = entered_envelope_;
-      const size_t bared0 = bared_.size();
-      const double escaped_flux0 = escaped_flux_, radiated0 = radiated(), work0 = boundary_work();
-      const TimestepTerms terms0 = terms_;
-      double dt_cap = target - t_;
-      for (int attempt = 0;; ++attempt) {
-        try {
-          step(dt_cap);
-          break;
-        } catch (const StepTooLong&) {
-          if (attempt >= 10) throw;
-          n_ = saved_n_, i_ = saved_i_;
-          escaped_ = escaped0, entered_envelope_ = envelope0, bared_.resize(bared0);
-          escaped_flux_ = escaped_flux0, energy_->set_books(radiated0, work0);
-          terms_ = terms0;
-          implicit_.invalidate();
-          dt_cap = 0.5 * step_dt_;
-          ++rejected_steps_;
-        }
-      }
-    }
+    check_step_budget(target, t_tilde);
+    if (stepper_->retries()) step_with_retries(target - t_);
+    else step(target - t_);
     report_progress(time());
-    // an unstable ambipolar step shows as B overshooting back and forth, more every step
-    oscillation_.observe(i_.id, i_.B, i_.flag);
-    if (oscillation_.unstable()) throw std::runtime_error(oscillation_message());
-    // a collapsing step is a failing run: stop with the cause instead of grinding on
-    std::string name;
-    const double dt_now = allowed_step(&name);
-    if (dt_first_ <= 0.0) dt_first_ = dt_now;
-    if (dt_now < cfg_.min_dt_ratio * dt_first_) {
-      const double rho_c = central_density() * cfg_.code.density / cfg_.tilde.density;
-      std::string cause;
-      if (max_diffusion_ratio_ > 1.0) {
-        cause = "; the drift was stepped at up to " + fmt(max_diffusion_ratio_) +
-                " x its explicit limit h^2/2D: the ambipolar term is unstable, use "
-                "sph_timestep=implicit, rkl2 or diffusion";
-      } else if (std::abs(rho_c / rho_c_first_ - 1.0) > 0.01) {
-        cause = ": the layer is collapsing (see docs/sph.md)";
-      } else {  // not the layer: name the particle that sets the step
-        size_t fastest = 0;
-        double rate = -1.0;
-        for (size_t k = 0; k < i_.size(); ++k)
-          if (is_cloud(i_.flag[k]) && std::abs(i_.v[k]) / i_.h[k] > rate)
-            rate = std::abs(i_.v[k]) / i_.h[k], fastest = k;
-        const double to_z = cfg_.code.length / cfg_.tilde.length;
-        cause = " (unchanged): not a collapse; the fastest ion, " +
-                std::to_string(i_.id[fastest]) + " (cloud ion " +
-                std::to_string(cloud_rank_from_edge(i_.id[fastest])) +
-                " from the layer's edge) at z~ = " + fmt(i_.z[fastest] * to_z) +
-                ", drifts at " + fmt(std::abs(i_.v[fastest]) / cfg_.sound_speed) +
-                " a (the neutrals end at z~ = +-" +
-                fmt(std::max(std::abs(n_.z.front()), std::abs(n_.z.back())) * to_z) + ")";
-      }
-      throw std::runtime_error(
-          "sph: the time step fell to " + fmt(dt_now * to_tilde_time_) + " t~, " +
-          fmt(dt_now / dt_first_) + " of the first step (sph_min_dt_ratio = " +
-          fmt(cfg_.min_dt_ratio) + "), limited by " + name + ", at t~ = " + fmt(time()) +
-          " after " + std::to_string(steps_) + " steps; central density " + fmt(rho_c_first_) +
-          " -> " + fmt(rho_c) + " (tilde)" + cause);
-    }
+    check_step_health();
   }
 }
 
