@@ -1,8 +1,9 @@
+#include "solver/sph/ion_stepper.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "solver/sph/integrator.hpp"
-#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/sph_common.hpp"
 
 namespace adl::sph {
@@ -17,7 +18,8 @@ void SphSolver::ExplicitStepper::advance(SphSolver& s, double dt) {
     s.open_kick_drift(dt);
     drift_ab2(i.z, i.v, i.v_prev, dt, s.dt_prev_);
     i.v_prev = i.v;
-    s.close_kick(dt);   // predicted full-step velocity for the velocity-dependent terms
+    // predicted full-step velocity for the velocity-dependent terms (viscosity, eq. 26)
+    s.close_kick(dt);
     s.compute_state();  // sorts every array, v_half included
     s.close_kick(dt);
   } else {  // the paper's simple scheme: forward Euler for the ions

@@ -1,8 +1,10 @@
+#include "solver/sph/ion_stepper.hpp"
+
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/sph_common.hpp"
 
 namespace adl::sph {

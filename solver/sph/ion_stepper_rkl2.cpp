@@ -1,9 +1,10 @@
+#include "solver/sph/ion_stepper.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "solver/sph/integrator.hpp"
-#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/neighbours.hpp"
 
 namespace adl::sph {

@@ -1,8 +1,9 @@
-#include "solver/sph/ion_stepper.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 #include <string>
 #include <vector>
 
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/threads.hpp"
 
 namespace adl::sph {

@@ -1,4 +1,4 @@
-#include "solver/sph/ion_stepper.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/sph/density.hpp"
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/ions.hpp"
 #include "solver/sph/sph_common.hpp"
 #include "solver/sph/threads.hpp"
@@ -29,61 +30,88 @@ SphSolver::SphSolver(const SphConfig& config)
   rho_c_first_ = central_density() * cfg_.code.density / cfg_.tilde.density;
 }
 
-// Initial state, eqs. (20)-(21): equal-mass neutrals placed by inverting the cumulative mass
-// sigma(z) = sigma_inf tanh(z / z_inf) between -edge and +edge; boundary particles continue
-// the outermost spacing for boundary_depth smoothing lengths beyond each side, each with the
-// mass rho(z) * spacing of eq. (20); ions at the same positions, B^2 = 2 alpha0 mu0 p =
-// 2 alpha0 a^2 rho (B^2/2mu0 = alpha0 p), rho the SPH density there.
-void SphSolver::set_up() {
-  const long per_species = cfg_.particles / 2;
-  const long per_side = long(std::ceil(cfg_.boundary_depth * cfg_.eta - 1e-9));
+namespace {
+
+// The neutrals' positions, flags and masses of eqs. (20)-(21), boundary particles included
+// (per_side of them on each side).
+struct Layout {
+  std::vector<double> z, mass;
+  std::vector<std::uint8_t> flag;
+  long per_side = 0;
+};
+
+// Cloud particles placed by inverting the cumulative mass sigma(z) = sigma_inf tanh(z / z_inf)
+// between -edge and +edge; boundary particles continue the outermost spacing for
+// boundary_depth smoothing lengths beyond each side, each with the mass rho(z) * spacing of
+// eq. (20).
+Layout initial_layout(const SphConfig& cfg) {
+  const long per_species = cfg.particles / 2;
+  const long per_side = long(std::ceil(cfg.boundary_depth * cfg.eta - 1e-9));
   const long cloud = per_species - 2 * per_side;
   if (cloud < 8)
-    throw std::runtime_error("sph: sph_particles = " + std::to_string(cfg_.particles) +
+    throw std::runtime_error("sph: sph_particles = " + std::to_string(cfg.particles) +
                              " leaves " + std::to_string(cloud) +
                              " cloud particles per species after the boundary regions; "
                              "raise sph_particles or lower sph_boundary_depth");
-  const double sigma_edge = cfg_.sigma_inf * std::tanh(cfg_.cloud_edge);
+  const double sigma_edge = cfg.sigma_inf * std::tanh(cfg.cloud_edge);
   const double m = 2.0 * sigma_edge / double(cloud);
-  std::vector<double> z(static_cast<size_t>(per_species));
-  std::vector<std::uint8_t> flag(z.size(), std::uint8_t(Flag::Cloud));
+  Layout l;
+  l.per_side = per_side;
+  std::vector<double>& z = l.z;
+  z.resize(static_cast<size_t>(per_species));
+  l.flag.assign(z.size(), std::uint8_t(Flag::Cloud));
   std::vector<double> cloud_mass(z.size(), m);
-  if (!cfg_.sqrt_density_placement) {
+  if (!cfg.sqrt_density_placement) {  // equal masses
     for (long k = 0; k < cloud; ++k) {
       const double s = -sigma_edge + (double(k) + 0.5) * m;
-      z[size_t(per_side + k)] = cfg_.z_inf * std::atanh(s / cfg_.sigma_inf);
+      z[size_t(per_side + k)] = cfg.z_inf * std::atanh(s / cfg.sigma_inf);
     }
   } else {
     // spacing ~ rho^{-1/2}: uniform in the Gudermannian gd(x) = 2 atan(tanh(x/2)) = int sech,
     // x = z / z_inf; each particle carries the exact eq. (20) mass of its cell
     // sigma_inf [tanh(x_{k+1/2}) - tanh(x_{k-1/2})], cell edges midway in gd.
-    const double g_edge = 2.0 * std::atan(std::tanh(0.5 * cfg_.cloud_edge));
+    const double g_edge = 2.0 * std::atan(std::tanh(0.5 * cfg.cloud_edge));
     const double dg = 2.0 * g_edge / double(cloud);
     const auto x_of = [](double g) { return 2.0 * std::atanh(std::tan(0.5 * g)); };
     for (long k = 0; k < cloud; ++k) {
       const double g = -g_edge + (double(k) + 0.5) * dg;
-      z[size_t(per_side + k)] = cfg_.z_inf * x_of(g);
+      z[size_t(per_side + k)] = cfg.z_inf * x_of(g);
       cloud_mass[size_t(per_side + k)] =
-          cfg_.sigma_inf * (std::tanh(x_of(g + 0.5 * dg)) - std::tanh(x_of(g - 0.5 * dg)));
+          cfg.sigma_inf * (std::tanh(x_of(g + 0.5 * dg)) - std::tanh(x_of(g - 0.5 * dg)));
     }
   }
   const double spacing = z[size_t(per_side + cloud - 1)] - z[size_t(per_side + cloud - 2)];
   for (long j = 1; j <= per_side; ++j) {
     z[size_t(per_side + cloud - 1 + j)] = z[size_t(per_side + cloud - 1)] + double(j) * spacing;
     z[size_t(per_side - j)] = z[size_t(per_side)] - double(j) * spacing;
-    flag[size_t(per_side + cloud - 1 + j)] = flag[size_t(per_side - j)] =
+    l.flag[size_t(per_side + cloud - 1 + j)] = l.flag[size_t(per_side - j)] =
         std::uint8_t(Flag::Boundary);
   }
+  l.mass.resize(z.size());
+  for (size_t k = 0; k < z.size(); ++k) {
+    // boundary particles carry the mass of eq. (20) over their spacing, so the density keeps
+    // falling beyond the edge (a constant-mass continuation would put a flat density there
+    // and the edge would fall in under gravity)
+    const double c = std::cosh(z[k] / cfg.z_inf);
+    l.mass[k] = is_cloud(l.flag[k]) ? cloud_mass[k] : cfg.rho0 / (c * c) * spacing;
+  }
+  return l;
+}
+
+}  // namespace
+
+// Initial state, eqs. (20)-(21): the neutrals of initial_layout, their SPH density; ions at
+// the same positions, B^2 = 2 alpha0 mu0 p = 2 alpha0 a^2 rho (B^2/2mu0 = alpha0 p), rho the
+// SPH density there.
+void SphSolver::set_up() {
+  const Layout l = initial_layout(cfg_);
+  const std::vector<double>& z = l.z;
   n_.resize(z.size());
   i_.resize(z.size());
   for (size_t k = 0; k < z.size(); ++k) {
     n_.z[k] = i_.z[k] = z[k];
-    // boundary particles carry the mass of eq. (20) over their spacing, so the density keeps
-    // falling beyond the edge (a constant-mass continuation would put a flat density there
-    // and the edge would fall in under gravity)
-    const double c = std::cosh(z[k] / cfg_.z_inf);
-    n_.mass[k] = is_cloud(flag[k]) ? cloud_mass[k] : cfg_.rho0 / (c * c) * spacing;
-    n_.flag[k] = i_.flag[k] = flag[k];
+    n_.mass[k] = l.mass[k];
+    n_.flag[k] = i_.flag[k] = l.flag[k];
     n_.id[k] = i_.id[k] = long(k);
   }
   for (size_t k = 0; k < z.size(); ++k) {  // first guess: eta times the local spacing
@@ -107,7 +135,7 @@ void SphSolver::set_up() {
   std::vector<char> keep(i_.size());
   for (size_t k = 0; k < i_.size(); ++k) keep[k] = is_cloud(i_.flag[k]);
   i_.keep_only(keep);
-  boundary_ions_per_side_ = size_t(per_side);
+  boundary_ions_per_side_ = size_t(l.per_side);
 }
 
 // Damped relaxation into the discrete magnetohydrostatic equilibrium before t = 0: the

@@ -1,9 +1,11 @@
-#include "solver/sph/ion_stepper.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "solver/sph/ion_stepper.hpp"
 
 namespace adl::sph {
 

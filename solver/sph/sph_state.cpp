@@ -1,4 +1,4 @@
-#include "solver/sph/ion_stepper.hpp"
+#include "solver/sph/sph_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 
 #include "solver/sph/boundaries.hpp"
 #include "solver/sph/density.hpp"
-#include "solver/sph/energy.hpp"
 #include "solver/sph/forces.hpp"
+#include "solver/sph/ion_stepper.hpp"
 #include "solver/sph/neighbours.hpp"
 #include "solver/sph/sph_common.hpp"
 

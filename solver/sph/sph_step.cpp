@@ -1,4 +1,5 @@
-#include <algorithm>
+#include "solver/sph/sph_solver.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
