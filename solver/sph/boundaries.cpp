@@ -70,11 +70,7 @@ EdgeEvents classify_edge_ions(const std::vector<double>& z_ions,
   return ev;
 }
 
-}  // namespace adl::sph
-
-// ---- the solver's boundary ions --------------------------------------------------------
-
-namespace adl::sph {
+// ---- the solver's boundary ions (SphSolver) ----------------------------------------------
 
 // Boundary ions: boundary_ions_per_side_ particles (4 h deep) beyond the outermost ion on
 // each side, at its own volume 1/n = h/eta (h of the last evaluation, so they move rigidly

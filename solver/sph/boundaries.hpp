@@ -7,6 +7,8 @@
 // their side. Ions that drift out of the neutrals ("bared": no neutral inside their
 // cross-species support) join the boundary treatment at the next step; each such event is
 // counted and recorded.
+// boundaries.cpp holds SphSolver's boundary ions as well (rebuild_boundary_ions,
+// boundary_rule, extrapolate_boundary_field).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
