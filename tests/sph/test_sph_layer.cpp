@@ -459,6 +459,26 @@ TEST(SphLayer, HardCaseFastDiffusionSplitsTheSuperStep) {
               d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
 }
 
+TEST(SphLayer, TooLongRkl2StepIsRetriedFromItsStartingState) {
+  // C x 1e-4 with alpha0 = 10 and C_cour = 2: the first RKL2 step loses more than a quarter
+  // of the ions (StepTooLong) and is taken again from the saved state with half the step
+  // (measured: 1 retry at N = 400). The books must be those of the kept steps alone.
+  Params p = layer_params(400);
+  p.set("alpha0", 10.0);
+  p.set("ion_c", 7.5e-19);
+  p.set("sph_timestep", std::string("rkl2"));
+  p.set("sph_courant", 2.0);
+  sph::SphSolver s(p);
+  const Diagnostics d0 = s.diagnostics();
+  s.advance_to(2.0);
+  const Diagnostics d = s.diagnostics();
+  EXPECT_GE(d.get("rejected_steps"), 1.0);
+  EXPECT_EQ(long(s.bared_events().size()), s.escaped());  // each escaped ion one bared event
+  EXPECT_LT(d.get("escaped"), 0.25 * 200);
+  EXPECT_NEAR(d.get("flux_carried") + d.get("flux_escaped"),
+              d0.get("flux_carried") + d0.get("flux_escaped"), 1e-12 * d0.get("flux_carried"));
+}
+
 TEST(SphLayer, HardCaseAlpha4) {
   // to 5.65e4 yr (t~ = 1.66 for alpha0 = 4): measured, the layer collapses from its edge and
   // the run stops with the time-step guard naming the cause (docs/sph.md)
