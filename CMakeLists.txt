@@ -64,7 +64,6 @@ if(ADL_RENDER_SOURCES)
   # app/frames.cpp (solver output -> FrameData, picture outputs) also as a library of
   # its own, so that tests/render/test_render_frames tests it without the program.
   add_library(adl_frames STATIC ${CMAKE_SOURCE_DIR}/app/frames.cpp)
-  target_compile_definitions(adl_frames PUBLIC ADL_HAVE_RENDER=1)
   target_link_libraries(adl_frames PUBLIC adl_core adl_render)
   # Deferred to the end of this file, when the test targets exist:
   # test_render_cli runs the adlayer binary (build it first); test_render_frames needs

@@ -8,7 +8,6 @@ target_link_libraries(adlayer PRIVATE adl_solver PkgConfig::LUA PkgConfig::READL
 if(TARGET adl_frames)
   # app/frames.cpp is built once, as adl_frames (see the render block of the top CMakeLists).
   target_link_libraries(adlayer PRIVATE adl_frames adl_render)
-  target_compile_definitions(adlayer PRIVATE ADL_HAVE_RENDER=1)
 endif()
 # The binary sits at the top of the build tree so the README commands can call build/adlayer.
 set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -10,9 +10,7 @@
 #include <functional>
 #include <sstream>
 
-#ifdef ADL_HAVE_RENDER
 #include "render/frame.hpp"
-#endif
 
 namespace adl::app {
 
@@ -76,7 +74,6 @@ bool parse_render_option(const std::string& a, const std::function<std::string()
 }
 
 void check_render_options(const RenderOptions& r) {
-#ifdef ADL_HAVE_RENDER
   try {
     render::parse_layout(r.layout);
   } catch (const std::invalid_argument& e) {
@@ -84,11 +81,6 @@ void check_render_options(const RenderOptions& r) {
   }
   if (!r.movie_path.empty() && std::filesystem::path(r.movie_path).extension() != ".mp4")
     throw UsageError("--movie: '" + r.movie_path + "' must end in .mp4");
-#else
-  if (r.wanted())
-    throw UsageError("--frames, --png and --movie need the renderer, and this adlayer was built "
-                     "without it (install libimgui-dev libosmesa6-dev libstb-dev and rebuild)");
-#endif
 }
 }  // namespace
 

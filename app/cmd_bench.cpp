@@ -19,10 +19,8 @@
 #include "app/run.hpp"
 #include "solver/params.hpp"
 
-#ifdef ADL_HAVE_RENDER
 #include "render/frame.hpp"
 #include "render/output.hpp"
-#endif
 
 namespace {
 using namespace adl;
@@ -128,9 +126,6 @@ Options parse(const std::vector<std::string>& args) {
   if (!n_spec.empty()) o.n = parse_counts("--N", n_spec);
   o.t = app::parse_time(t_spec, o.params.tilde_units());
   if (!(o.t > 0)) throw app::UsageError("--t: give a time > 0");
-#ifndef ADL_HAVE_RENDER
-  if (!o.figure.empty()) throw app::UsageError("--figure: this adlayer was built without the renderer");
-#endif
   if (!o.out_dir.empty()) app::prepare_out_dir(o.out_dir);
   return o;
 }
@@ -422,7 +417,6 @@ int run_bench(const std::vector<std::string>& args, const std::string& command_l
     std::printf("bench: wrote %s/bench.csv\n", o.out_dir.c_str());
   }
 
-#ifdef ADL_HAVE_RENDER
   if (!o.figure.empty()) {
     render::Panel panel;
     panel.title = "error of B(z) against wall time, to t̃ = " + format_g(o.t, 4);
@@ -505,7 +499,6 @@ int run_bench(const std::vector<std::string>& args, const std::string& command_l
     render::write_png(o.figure, renderer.render(frame, render::Layout::PaperFig3));
     std::printf("bench: wrote %s (%dx%d)\n", o.figure.c_str(), o.width, o.height);
   }
-#endif
   return 0;
 }
 }  // namespace

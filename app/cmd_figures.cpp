@@ -1,6 +1,5 @@
 // adlayer figures: the paper's figures regenerated from adlayer's own solvers
 // (Fig. 1: the initial layer; Fig. 2: finite differences at t~ = 0, 3, 5, 10, 20).
-#ifdef ADL_HAVE_RENDER
 #include <algorithm>
 #include <cstdio>
 
@@ -48,4 +47,3 @@ int run_figures(const std::vector<std::string>& args, const std::string&) {
 ADL_COMMAND("figures", "--out DIR [--set NAME=VALUE]... [--times T1,...] [--size WxH]",
             "the paper's Fig. 1 and Fig. 2 (a, b) as PNG files, drawn from adlayer's solvers",
             run_figures);
-#endif

@@ -1,6 +1,5 @@
 // adlayer render-bench: frame time of the headless renderer (docs/rendering.md):
 // a frame in memory, PNG frames per second, movie frames per second with encoding.
-#ifdef ADL_HAVE_RENDER
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -141,4 +140,3 @@ int run_render_bench(const std::vector<std::string>& args, const std::string&) {
 ADL_COMMAND("render-bench", "[--size WxH] [--layout NAME] [--count N] [--out DIR]",
             "times the headless renderer: frame in memory, PNG and movie frames per second",
             run_render_bench);
-#endif

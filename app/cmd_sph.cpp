@@ -10,10 +10,8 @@
 #include "app/commands.hpp"
 #include "app/run.hpp"
 
-#ifdef ADL_HAVE_RENDER
 #include "app/frames.hpp"
 #include "app/run_frames.hpp"
-#endif
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/sph/sph_solver.hpp"
@@ -79,7 +77,6 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
               "steps\n", o.params.integer("sph_particles"),
               o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
               o.params.choice("sph_integrator").c_str(), solver.relax_steps());
-#ifdef ADL_HAVE_RENDER
   // Frames: per output time, or every --frame-every steps (from the per-step hook), with the
   // quasi-static fd solution at the same time as the reference line.
   app::PictureOutput pictures(o.render, "sph");
@@ -99,7 +96,6 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     solver.set_progress_hook([&](double) {
       if (++steps_seen % o.render.frame_every == 0) draw();
     });
-#endif
   struct Row {
     double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
         com, rho_c, B_c, wall;
@@ -135,13 +131,11 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
                 "%.5f  flux = %.7f  bared = %g  wall = %.1f s\n", t, t_yr, d.steps, d.dt,
                 d.limiter.c_str(), d.get("rho_c"), d.get("B_c"), d.get("flux"),
                 d.get("bared_events"), wall);
-#ifdef ADL_HAVE_RENDER
     char line[160];
     std::snprintf(line, sizeof line, "t~ = %g: %ld steps, B_c~ = %.5f, bared %g", t, d.steps,
                   d.get("B_c"), d.get("bared_events"));
     log.push_back(line);
     if (pictures.wanted() && o.render.frame_every == 0) draw();
-#endif
   }
   const char* names[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
                          "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
@@ -179,10 +173,8 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   }
   std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
               o.out_dir.c_str());
-#ifdef ADL_HAVE_RENDER
   solver.set_progress_hook(nullptr);
   pictures.finish();
-#endif
   return 0;
 }
 }  // namespace

@@ -17,13 +17,7 @@ namespace {
 int run_view(const std::vector<std::string>&, const std::string&) {
   std::fprintf(stderr,
                "adlayer view: built without SDL2: install libsdl2-dev (scripts/setup.sh) and "
-               "rebuild%s\n",
-#ifdef ADL_HAVE_RENDER
-               ""
-#else
-               "; the renderer (libosmesa6-dev, libimgui-dev) is needed too"
-#endif
-  );
+               "rebuild\n");
   return 2;
 }
 }  // namespace

@@ -1,8 +1,5 @@
 #include "app/frames.hpp"
 
-#include <optional>
-
-#ifdef ADL_HAVE_RENDER
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -339,4 +336,3 @@ void PictureOutput::finish() {
 }
 
 }  // namespace adl::app
-#endif

@@ -1,9 +1,8 @@
 #pragma once
-#include <optional>
 // Solver output -> render::FrameData: the only place that knows both the physics
 // (profiles in tilde units, unit conversions, the layer's initial state) and the
 // renderer's plain arrays and labels.
-#ifdef ADL_HAVE_RENDER
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -120,4 +119,3 @@ class PictureOutput {
 std::string short_number(double v, int digits = 4);
 
 }  // namespace adl::app
-#endif

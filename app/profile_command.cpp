@@ -7,10 +7,7 @@
 #include "app/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
-
-#ifdef ADL_HAVE_RENDER
 #include "app/frames.hpp"
-#endif
 
 namespace adl::app {
 
@@ -27,9 +24,7 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
   if (c.banner) std::printf("%s: %s\n", c.solver.c_str(), c.banner(o.params).c_str());
   const Profile initial = solver->profile();
   const Diagnostics first = solver->diagnostics();
-#ifdef ADL_HAVE_RENDER
   PictureOutput pictures(o.render, c.solver);
-#endif
   std::vector<std::string> log;
   io::Table summary{{"t_tilde", "t_yr"}, {}};
   for (const auto& k : c.summary_keys) summary.columns.push_back(k);
@@ -58,10 +53,8 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
       std::snprintf(line + len, sizeof line - size_t(len), "  steps = %ld  wall = %.2f s", d.steps, wall);
     std::printf("%s\n", line);
     log.push_back(line);
-#ifdef ADL_HAVE_RENDER
     if (pictures.wanted())
       pictures.add(solver_frame(c.solver, o.params, u, o.render.physical_units, initial, p, d, first, log));
-#endif
     profiles.push_back(p);
   }
   io::write_table_csv(o.out_dir + "/" + c.solver + "_summary.csv", summary);
@@ -69,9 +62,7 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
                         command_line);
   std::printf("%s: wrote %zu profiles, %s_summary.csv and %s.h5 to %s\n", c.solver.c_str(),
               profiles.size(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
-#ifdef ADL_HAVE_RENDER
   pictures.finish();
-#endif
   return 0;
 }
 

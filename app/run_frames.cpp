@@ -4,16 +4,12 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "solver/sph/sph_solver.hpp"
-
-#ifdef ADL_HAVE_RENDER
 #include "app/frames.hpp"
 #include "solver/norms.hpp"
-#endif
+#include "solver/sph/sph_solver.hpp"
 
 namespace adl::app {
 
-#ifdef ADL_HAVE_RENDER
 namespace {
 std::string error_line(const Profile& now, const Profile& ref, double alpha0) {
   NormWindow w;
@@ -130,7 +126,6 @@ render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Pro
   f.panels = {p};
   return f;
 }
-#endif
 
 RunPictures::RunPictures() = default;
 RunPictures::~RunPictures() = default;
@@ -139,14 +134,11 @@ void RunPictures::set_size(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw std::runtime_error("frame size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is not allowed: width and height in [16, 8192]");
-#ifdef ADL_HAVE_RENDER
   if (movie_) throw std::runtime_error("cannot change the frame size while a movie is recording");
   if (renderer_ && (renderer_->width() != width || renderer_->height() != height)) renderer_.reset();
-#endif
   width_ = width, height_ = height;
 }
 
-#ifdef ADL_HAVE_RENDER
 render::Renderer& RunPictures::renderer() {
   if (!renderer_) renderer_ = std::make_unique<render::Renderer>(width_, height_);
   return *renderer_;
@@ -250,19 +242,5 @@ void RunPictures::paper_figure(int n, Run& run, const std::string& path) {
   }
   throw std::runtime_error("paper_figure: figure " + std::to_string(n) + " is not known; allowed are 1, 2, 3");
 }
-
-#else
-namespace {
-[[noreturn]] void no_renderer() {
-  throw std::runtime_error("this adlayer was built without the renderer (OSMesa, Dear ImGui)");
-}
-}  // namespace
-void RunPictures::frame(Run&, const std::string&, const std::string&) { no_renderer(); }
-void RunPictures::movie_start(const std::string&, int, const std::string&) { no_renderer(); }
-void RunPictures::movie_frame(Run&) { no_renderer(); }
-int RunPictures::movie_stop() { no_renderer(); }
-bool RunPictures::recording() const { return false; }
-void RunPictures::paper_figure(int, Run&, const std::string&) { no_renderer(); }
-#endif
 
 }  // namespace adl::app

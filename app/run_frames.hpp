@@ -5,12 +5,9 @@
 #include <string>
 
 #include "app/run.hpp"
-
-#ifdef ADL_HAVE_RENDER
 #include "render/frame.hpp"
 #include "render/frame_data.hpp"
 #include "render/output.hpp"
-#endif
 
 namespace adl {
 namespace sph {
@@ -19,7 +16,6 @@ class SphSolver;
 
 namespace app {
 
-#ifdef ADL_HAVE_RENDER
 class ParticleTrails;
 // The SPH frame: ion values as points over the reference profiles (lines), the particle
 // strip (neutrals, ions; boundary particles hollow, bared and envelope ions highlighted with
@@ -32,7 +28,6 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
 // Paper Fig. 3: SPH B(z) at t = 0 and t (points) with the fd solution at both times (lines).
 render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Profile& fd0,
                              const Profile& fd1, const Params& params);
-#endif
 
 class RunPictures {
  public:
@@ -50,24 +45,18 @@ class RunPictures {
   // parameters, in its own layout and size (as `adlayer figures` draws it).
   void paper_figure(int n, Run& run, const std::string& path);
   bool recording() const;
-#ifdef ADL_HAVE_RENDER
   // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
   // view shows it too).
   render::FrameData build(Run& run);
-#endif
 
  private:
-#ifdef ADL_HAVE_RENDER
   render::Renderer& renderer();
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
   render::Layout movie_layout_ = render::Layout::Profiles;
-#endif
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
-#ifdef ADL_HAVE_RENDER
   std::unique_ptr<ParticleTrails> trails_;
-#endif
 };
 
 }  // namespace app
