@@ -51,35 +51,17 @@ endif()
 
 # --- render/: drawing only, knows no physics ---------------------------------
 file(GLOB_RECURSE ADL_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
-if(ADL_RENDER_SOURCES)
-  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-  add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
-  target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
-  find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
-  target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
-                        Threads::Threads)
-  # app/frames.cpp (solver output -> FrameData, picture outputs) also as a library of
-  # its own, so that tests/render/test_render_frames tests it without the program.
-  add_library(adl_frames STATIC ${CMAKE_SOURCE_DIR}/app/frames.cpp)
-  target_link_libraries(adl_frames PUBLIC adl_core adl_render)
-  # Deferred to the end of this file, when the test targets exist:
-  # test_render_cli runs the adlayer binary (build it first); test_render_frames needs
-  # adl_frames.
-  function(adl_render_test_extras)
-    if(TARGET test_render_cli AND TARGET adlayer)
-      add_dependencies(test_render_cli adlayer)
-    endif()
-    if(TARGET test_render_frames)
-      target_link_libraries(test_render_frames PRIVATE adl_frames)
-    endif()
-  endfunction()
-  cmake_language(DEFER CALL adl_render_test_extras)
-endif()
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
+target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
+find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
+target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
+                      Threads::Threads)
 
-# --- app/: the adlayer program -------------------------------------------------
+# --- app/: the adlayer program, its pictures (adl_pictures) and session (adl_session) --
 add_subdirectory(app)
 
 # --- benchmarks (Google Benchmark; results in docs/benchmarks.md) ---------------

@@ -1,24 +1,37 @@
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
-file(GLOB ADL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER ADL_APP_SOURCES EXCLUDE REGEX "/frames\\.cpp$")
-add_executable(adlayer ${ADL_APP_SOURCES})
+
+# app/pictures/: solver output -> render::FrameData, the paper's figures, the picture
+# outputs of the run commands (a library of its own: tests/render/test_render_frames).
+file(GLOB ADL_PICTURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp)
+add_library(adl_pictures STATIC ${ADL_PICTURES_SOURCES})
+target_link_libraries(adl_pictures PUBLIC adl_core adl_sph adl_render)
+
+# app/cli.cpp: the command-line options of the commands; the session reads times with it.
+add_library(adl_cli STATIC cli.cpp)
+target_link_libraries(adl_cli PUBLIC adl_core PRIVATE adl_render)
+
+# app/session/: Run (solvers, callbacks, log, snapshots), its pictures and the Lua API.
+file(GLOB ADL_SESSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp)
+add_library(adl_session STATIC ${ADL_SESSION_SOURCES})
+target_link_libraries(adl_session PUBLIC adl_solver adl_pictures adl_cli PRIVATE PkgConfig::LUA)
+
+# The program: main.cpp and the commands (app/commands/cmd_*.cpp register themselves).
+file(GLOB ADL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(adlayer main.cpp ${ADL_COMMAND_SOURCES})
 # readline's pkg-config adds _XOPEN_SOURCE: keep it PRIVATE (toolchain.md).
-target_link_libraries(adlayer PRIVATE adl_solver PkgConfig::LUA PkgConfig::READLINE)
-if(TARGET adl_frames)
-  # app/frames.cpp is built once, as adl_frames (see the render block of the top CMakeLists).
-  target_link_libraries(adlayer PRIVATE adl_frames adl_render)
-endif()
+target_link_libraries(adlayer PRIVATE adl_session adl_pictures adl_cli adl_render adl_solver
+                      PkgConfig::READLINE)
 # The binary sits at the top of the build tree so the README commands can call build/adlayer.
 set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# adlayer view (docs/window.md): optional, needs SDL2 (libsdl2-dev) and the renderer.
+# adlayer view (docs/window.md): optional, needs SDL2 (libsdl2-dev).
 option(ADL_WITH_SDL "build adlayer view when SDL2 is found" ON)
 if(ADL_WITH_SDL)
   pkg_check_modules(SDL2 QUIET IMPORTED_TARGET sdl2)
 endif()
-if(TARGET adl_frames AND SDL2_FOUND)
+if(SDL2_FOUND)
   target_link_libraries(adlayer PRIVATE PkgConfig::SDL2)
   target_compile_definitions(adlayer PRIVATE ADL_HAVE_SDL=1)
 else()
-  message(STATUS "adlayer view is left out (needs SDL2 from libsdl2-dev and the renderer)")
+  message(STATUS "adlayer view is left out (needs SDL2 from libsdl2-dev)")
 endif()

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/pictures/render_options.hpp"
 #include "solver/params.hpp"
 
 namespace adl::app {
@@ -19,17 +20,6 @@ namespace adl::app {
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// What to draw and where; empty paths mean "not wanted".
-struct RenderOptions {
-  std::string frames_dir, png_path, movie_path;
-  std::string layout = "profiles";
-  int width = 1280, height = 720;
-  bool physical_units = false;  // --units physical: AU, kg/m^3, nT, km/s
-  long frame_every = 0;         // steps between frames; 0: one frame per output time
-  int fps = 10;                 // movie frames per second
-  bool wanted() const { return !frames_dir.empty() || !png_path.empty() || !movie_path.empty(); }
 };
 
 struct RunOptions {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/commands/commands.hpp"
 
 namespace adl::app {
 std::vector<Command>& command_registry() {

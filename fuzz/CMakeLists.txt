@@ -8,14 +8,22 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(Threads REQUIRED)
 file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/physics/*.cpp
      ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp ${ADL_ROOT}/solver/grid/*.cpp
      ${ADL_ROOT}/solver/sph/*.cpp)
+# The session (Run, the Lua API, its pictures) with what it draws with; the sandbox never
+# draws (frame() and movie_start() are disabled there).
+file(GLOB session CONFIGURE_DEPENDS ${ADL_ROOT}/app/session/*.cpp ${ADL_ROOT}/app/pictures/*.cpp
+     ${ADL_ROOT}/render/*.cpp)
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-add_executable(fuzz_console fuzz_console.cpp ${core} ${ADL_ROOT}/app/run.cpp
-               ${ADL_ROOT}/app/lua_api.cpp ${ADL_ROOT}/app/cli.cpp ${ADL_ROOT}/app/run_frames.cpp)
+add_executable(fuzz_console fuzz_console.cpp ${core} ${session} ${ADL_ROOT}/app/cli.cpp)
 target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
-target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz")
+target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz" GL_GLEXT_PROTOTYPES)
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_console PRIVATE ${flags})
-target_link_libraries(fuzz_console PRIVATE Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA)
+target_link_libraries(fuzz_console PRIVATE Eigen3::Eigen hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA
+                      PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB Threads::Threads)

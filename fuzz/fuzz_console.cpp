@@ -8,8 +8,8 @@
 #include <string>
 
 #include "app/cli.hpp"
-#include "app/lua_api.hpp"
-#include "app/run.hpp"
+#include "app/session/lua_session.hpp"
+#include "app/session/run.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

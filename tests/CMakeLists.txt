@@ -21,9 +21,8 @@ endfunction()
 adl_add_tests(solver adl_core)
 adl_add_tests(sph "adl_sph;adl_grid")  # the layer tests compare with the grid reference
 adl_add_tests(grid adl_grid)
-if(TARGET adl_render)
-  adl_add_tests(render "adl_core;adl_render")
-endif()
+adl_add_tests(render "adl_core;adl_render")
+target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
 adl_add_tests(app adl_solver)
 
 # libFuzzer smoke run of the console/scene input (needs clang++; skipped without it).

@@ -1,4 +1,4 @@
-// app/frames.cpp: solver output -> FrameData (units, panels, the paper's figures, the
+// app/pictures/: solver output -> FrameData (units, panels, the paper's figures, the
 // heads-up lines) and the picture outputs, checked against the physics notes' numbers
 // and through real rendering.
 #include <gtest/gtest.h>
@@ -6,7 +6,10 @@
 
 #include <filesystem>
 
-#include "app/frames.hpp"
+#include "app/pictures/paper_figures.hpp"
+#include "app/pictures/picture_output.hpp"
+#include "app/pictures/profile_frames.hpp"
+#include "app/pictures/sph_frame.hpp"
 #include "render/frame.hpp"
 #include "solver/fd/fd_solver.hpp"
 #include "solver/physics/layer.hpp"

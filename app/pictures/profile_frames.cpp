@@ -1,4 +1,4 @@
-#include "app/frames.hpp"
+#include "app/pictures/profile_frames.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -140,6 +140,14 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   return lines;
 }
 
+std::string b_error_line(const Profile& now, const Profile& ref, double alpha0) {
+  NormWindow w;
+  w.z_max = 4.5 * (1.0 + alpha0);
+  const ErrorNorms n = error_norms(now.z, now.B, ref.z, ref.B, w);
+  return "L_1 " + short_number(n.L1, 3) + "  L_{1,rel} " + short_number(n.L1_rel, 3) + "  L_∞ " +
+         short_number(n.Linf, 3);
+}
+
 // With the energy equation: the temperature, the isobarically unstable stretches shaded
 // (Field 1965 criterion evaluated at every point); none without a T_K field.
 std::optional<Panel> temperature_panel(const Profile& now, const std::string& label,
@@ -189,150 +197,6 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
   f.log = log;
   if (auto p = temperature_panel(now, solver, units, f.panels)) f.panels.push_back(*p);
   return f;
-}
-
-render::FrameData paper_fig1(const Params& params) {
-  const TildeUnits u = params.tilde_units();
-  const LayerCase c = params.layer_case();
-  const double alpha0 = c.alpha0, z_inf = 1.0 + alpha0;
-  const PlotUnits units{true, u};
-  const double z_max = 7.0 * z_inf, edge = 4.5 * z_inf;
-  auto panel = [&](const std::string& title, const std::string& y_title, bool log) {
-    Panel p;
-    p.title = title;
-    p.y.title = y_title;
-    p.y.log = log;
-    p.x.min = units.z(-z_max);
-    p.x.max = units.z(z_max);
-    p.shaded = {{units.z(-z_max), units.z(-edge)}, {units.z(edge), units.z(z_max)}};
-    return p;
-  };
-  Panel neutral = panel("neutral density", "ρ (kg/m^3)", true);
-  Panel ion = panel("ion density", "ρ_i (kg/m^3)", true);
-  Panel drift = panel("drift velocity", "v_d (km/s)", false);
-  neutral.shaded_label = "out-of-cloud medium";
-  neutral.legend = render::Corner::TopRight;
-  drift.x.title = units.z_title();
-  Series n{"", SeriesStyle::Line, render::palette::blue, 2.0f, {}, {}, {}};
-  Series i = n, d = n;
-  i.color = render::palette::vermillion;
-  d.color = render::palette::green;
-  const int points = 1401;
-  for (int k = 0; k < points; ++k) {
-    const double z = -z_max + 2 * z_max * k / (points - 1);
-    const double rho_si = layer::initial_rho(z, alpha0) * u.density;
-    const double x = units.z(z);
-    n.x.push_back(x), n.y.push_back(rho_si);
-    i.x.push_back(x), i.y.push_back(ion_density_si(rho_si, c.ion_c, c.ion_c_prime));
-    d.x.push_back(x), d.y.push_back(units.vd(layer::initial_vd(z, alpha0, u.eps_tilde)));
-  }
-  neutral.series = {n};
-  ion.series = {i};
-  drift.series = {d};
-  render::FrameData f;
-  f.panels = {neutral, ion, drift};
-  return f;
-}
-
-render::FrameData paper_fig2(const std::vector<Profile>& profiles) {
-  Panel a, b;
-  a.title = "(a)   drift velocity";
-  b.title = "(b)   neutral density";
-  a.x.title = b.x.title = "z̃";
-  a.y.title = "ṽ_d";
-  b.y.title = "ρ̃";
-  a.x.min = b.x.min = 0;
-  a.x.max = 12;
-  b.x.max = 8;
-  a.y.min = b.y.min = 0;
-  b.y.max = 1.0;
-  a.legend = render::Corner::TopLeft;
-  for (size_t k = 0; k < profiles.size(); ++k) {
-    const Profile& p = profiles[k];
-    Series s;
-    s.label = "t̃ = " + short_number(p.t_tilde);
-    s.color = render::palette::cycle(k);
-    s.width = 2.0f;
-    s.x = p.z;
-    Series r = s;
-    s.y = p.vd;
-    r.y = p.rho;
-    a.series.push_back(s);
-    b.series.push_back(r);
-  }
-  render::FrameData f;
-  f.panels = {a, b};
-  return f;
-}
-
-ParticleTrails::ParticleTrails(size_t length, uint8_t flagged)
-    : length_(std::max<size_t>(1, length)), flagged_(flagged) {}
-
-void ParticleTrails::update(render::ParticleRow& row) {
-  if (history_.size() != row.z.size()) history_.assign(row.z.size(), {});
-  row.trails.assign(row.z.size(), {});
-  for (size_t i = 0; i < row.z.size(); ++i) {
-    std::vector<double>& h = history_[i];
-    const uint8_t flags = i < row.flags.size() ? row.flags[i] : 0;
-    if (flags & flagged_) row.trails[i] = h;  // the positions before this frame
-    h.push_back(row.z[i]);
-    if (h.size() > length_) h.erase(h.begin());
-  }
-}
-
-PictureOutput::PictureOutput(const RenderOptions& options, std::string command)
-    : options_(options), command_(std::move(command)) {
-  if (!options_.wanted()) return;
-  layout_ = render::parse_layout(options_.layout);
-  renderer_ = std::make_unique<render::Renderer>(options_.width, options_.height);
-  if (!options_.frames_dir.empty())
-    frames_ = std::make_unique<render::PngSequence>(options_.frames_dir, command_ + "_");
-  if (!options_.movie_path.empty()) {
-    try {
-      movie_ = std::make_unique<render::MovieWriter>(options_.movie_path, options_.width,
-                                                     options_.height,
-                                                     render::MovieOptions{options_.fps});
-    } catch (const render::OutputError& e) {
-      std::fprintf(stderr, "adlayer %s: %s; going on without the movie\n", command_.c_str(), e.what());
-    }
-  }
-}
-
-void PictureOutput::add(const render::FrameData& frame) {
-  if (!renderer_) return;
-  const render::Image& image = renderer_->render(frame, layout_);
-  if (frames_) frames_->write(image);
-  if (movie_) {
-    try {
-      movie_->add(image);
-    } catch (const render::OutputError& e) {
-      std::fprintf(stderr, "adlayer %s: %s; going on without the movie\n", command_.c_str(), e.what());
-      movie_.reset();
-    }
-  }
-  if (!options_.png_path.empty()) last_ = image;
-}
-
-void PictureOutput::finish() {
-  if (!renderer_) return;
-  const char* name = command_.c_str();
-  if (!options_.png_path.empty() && !last_.rgba.empty()) {
-    render::write_png(options_.png_path, last_);
-    std::printf("%s: wrote the last frame to %s\n", name, options_.png_path.c_str());
-  }
-  if (frames_) {
-    frames_->finish();
-    std::printf("%s: wrote %d frames to %s\n", name, frames_->count(), options_.frames_dir.c_str());
-  }
-  if (movie_) {
-    try {
-      movie_->finish();
-      std::printf("%s: wrote a %d-frame movie to %s\n", name, movie_->frames(), movie_->path().c_str());
-    } catch (const render::OutputError& e) {
-      std::fprintf(stderr, "adlayer %s: %s\n", name, e.what());
-    }
-    movie_.reset();
-  }
 }
 
 }  // namespace adl::app

@@ -1,13 +1,14 @@
-#include "app/profile_command.hpp"
+#include "app/commands/profile_command.hpp"
 
 #include <chrono>
 #include <cstdio>
 
 #include "app/cli.hpp"
-#include "app/run.hpp"
+#include "app/pictures/picture_output.hpp"
+#include "app/pictures/profile_frames.hpp"
+#include "app/session/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
-#include "app/frames.hpp"
 
 namespace adl::app {
 

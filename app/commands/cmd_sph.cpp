@@ -7,11 +7,10 @@
 #include <stdexcept>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
-#include "app/run.hpp"
-
-#include "app/frames.hpp"
-#include "app/run_frames.hpp"
+#include "app/commands/commands.hpp"
+#include "app/pictures/picture_output.hpp"
+#include "app/pictures/sph_frame.hpp"
+#include "app/session/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/sph/sph_solver.hpp"

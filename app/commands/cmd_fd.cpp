@@ -1,6 +1,6 @@
 // adlayer fd: quasi-static finite-difference solution (paper Fig. 2; Shu 1983).
-#include "app/commands.hpp"
-#include "app/profile_command.hpp"
+#include "app/commands/commands.hpp"
+#include "app/commands/profile_command.hpp"
 
 namespace {
 int run_fd(const std::vector<std::string>& args, const std::string& command_line) {

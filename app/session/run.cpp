@@ -1,4 +1,4 @@
-#include "app/run.hpp"
+#include "app/session/run.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,13 @@
 #pragma once
 // A Run owns what a session works on: the parameters, the active solver, the
 // reference solvers drawn beside it, the callbacks, and the log of mid-run
-// changes. The Lua API (app/lua_api.cpp), `adlayer run` and the console drive it.
+// changes. The Lua API (app/session/lua_api.cpp), `adlayer run` and the console drive it.
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "app/progress.hpp"
+#include "app/session/progress.hpp"
 #include "solver/io/snapshot_h5.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"

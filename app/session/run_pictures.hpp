@@ -1,33 +1,18 @@
 #pragma once
-// Pictures of a Run for scenes and the console: frame() PNGs and movies of the main
-// solver with its references and its initial state (app/frames.hpp builds the panels).
+// Pictures of a Run for scenes, the console and the window: frame() PNGs and movies of the
+// main solver with its references and its initial state, and the paper's figures from the
+// run's parameters (app/pictures/ builds the frames).
 #include <memory>
 #include <string>
 
-#include "app/run.hpp"
+#include "app/session/run.hpp"
 #include "render/frame.hpp"
 #include "render/frame_data.hpp"
 #include "render/output.hpp"
 
-namespace adl {
-namespace sph {
-class SphSolver;
-}
-
-namespace app {
+namespace adl::app {
 
 class ParticleTrails;
-// The SPH frame: ion values as points over the reference profiles (lines), the particle
-// strip (neutrals, ions; boundary particles hollow, bared and envelope ions highlighted with
-// trails), the heads-up facts with the live error against the first reference, the log.
-render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const TildeUnits& units,
-                            bool physical,
-                            const std::vector<std::pair<std::string, Profile>>& references,
-                            const Profile& initial, const Diagnostics& first,
-                            const std::vector<std::string>& log, ParticleTrails* ion_trails);
-// Paper Fig. 3: SPH B(z) at t = 0 and t (points) with the fd solution at both times (lines).
-render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Profile& fd0,
-                             const Profile& fd1, const Params& params);
 
 class RunPictures {
  public:
@@ -59,5 +44,4 @@ class RunPictures {
   std::unique_ptr<ParticleTrails> trails_;
 };
 
-}  // namespace app
-}  // namespace adl
+}  // namespace adl::app

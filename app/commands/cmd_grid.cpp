@@ -2,8 +2,8 @@
 // (paper eqs. 10, 12, 13 with neutral inertia; solver/grid, docs/grid.md).
 #include <cstdio>
 
-#include "app/commands.hpp"
-#include "app/profile_command.hpp"
+#include "app/commands/commands.hpp"
+#include "app/commands/profile_command.hpp"
 #include "solver/grid/grid_solver.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "app/run.hpp"
+#include "app/session/run.hpp"
 #include "solver/norms.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"

@@ -1,17 +1,14 @@
 #pragma once
 // Solver output -> render::FrameData: the only place that knows both the physics
 // (profiles in tilde units, unit conversions, the layer's initial state) and the
-// renderer's plain arrays and labels.
+// renderer's plain arrays and labels. Here the profile panels, the heads-up lines and
+// the frame of a profile solver (fd, grid); sph_frame.hpp and paper_figures.hpp build
+// on them.
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <memory>
-
-#include "app/cli.hpp"
-#include "render/frame.hpp"
 #include "render/frame_data.hpp"
-#include "render/output.hpp"
 #include "solver/params.hpp"
 #include "solver/solver.hpp"
 
@@ -61,6 +58,10 @@ std::vector<render::Panel> profile_panels(const std::vector<ProfileCurve>& curve
 std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
                                        const Diagnostics& first, const Params& params);
 
+// The error of B(z) of `now` against `ref` over the cloud |z| <= 4.5 z_inf (splash-style
+// L1, the relative integral form and Linf), as one line of markup.
+std::string b_error_line(const Profile& now, const Profile& ref, double alpha0);
+
 // The frame of a profile solver (fd, grid): B, rho and v_d now over the initial state
 // (dashed), any reference profiles as further lines, the heads-up facts and the log.
 // `units` converts t~ to years and the axes to physical units: the units of the solver's
@@ -70,50 +71,6 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
                                const Profile& initial, const Profile& now, const Diagnostics& d,
                                const Diagnostics& first, const std::vector<std::string>& log,
                                const std::vector<ProfileCurve>& references = {});
-
-// Paper Fig. 1: the initial neutral density, ion density and drift velocity, cloud and
-// out-of-cloud medium (shaded beyond 4.5 z_inf), in AU, kg/m^3 and km/s.
-render::FrameData paper_fig1(const Params& params);
-// Paper Fig. 2: (a) v~_d and (b) rho~ against z~ at the given times (tilde units).
-render::FrameData paper_fig2(const std::vector<Profile>& profiles);
-
-// Short trails for a row of the particle strip: remembers the last positions of every
-// particle (same order each frame) and hands them to the flagged ones (by default bared
-// and escaped ions), so their escape can be watched.
-class ParticleTrails {
- public:
-  explicit ParticleTrails(size_t length = 8,
-                          uint8_t flagged = render::kParticleBared | render::kParticleEscaped);
-  // Records row.z and sets row.trails: earlier positions, oldest first, for flagged
-  // particles; empty for the others. A change in the particle count starts afresh.
-  void update(render::ParticleRow& row);
-
- private:
-  size_t length_;
-  uint8_t flagged_;
-  std::vector<std::vector<double>> history_;  // per particle, oldest first
-};
-
-// The picture outputs of a run command (--frames, --png, --movie; see RenderOptions):
-// construct once, add() a frame per output time (or every K steps), finish() at the
-// end. A missing or failing ffmpeg is a message on stderr and the run goes on.
-class PictureOutput {
- public:
-  PictureOutput(const RenderOptions& options, std::string command);
-  bool wanted() const { return bool(renderer_); }
-  void add(const render::FrameData& frame);
-  // Writes --png, waits for the PNG sequence, closes the movie; prints what it wrote.
-  void finish();
-
- private:
-  RenderOptions options_;
-  std::string command_;
-  render::Layout layout_ = render::Layout::Profiles;
-  std::unique_ptr<render::Renderer> renderer_;
-  std::unique_ptr<render::PngSequence> frames_;
-  std::unique_ptr<render::MovieWriter> movie_;
-  render::Image last_;
-};
 
 // "3.1e-05"-style short numbers for labels.
 std::string short_number(double v, int digits = 4);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/commands/commands.hpp"
 
 #ifndef ADL_HAVE_SDL
 namespace {
@@ -38,9 +38,9 @@ int run_view(const std::vector<std::string>&, const std::string&) {
 #include <stdexcept>
 #include <thread>
 
-#include "app/frames.hpp"
-#include "app/lua_api.hpp"
-#include "app/run_frames.hpp"
+#include "app/pictures/profile_frames.hpp"
+#include "app/session/lua_session.hpp"
+#include "app/session/run_pictures.hpp"
 #include "render/output.hpp"
 #include "solver/io/csv.hpp"
 

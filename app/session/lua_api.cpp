@@ -1,4 +1,4 @@
-#include "app/lua_api.hpp"
+#include "app/session/lua_session.hpp"
 
 #include <lua.hpp>
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_common.hpp"
 #include "app/cli.hpp"
-#include "app/commands.hpp"
-#include "app/run.hpp"
+#include "app/commands/bench_common.hpp"
+#include "app/commands/commands.hpp"
+#include "app/session/run.hpp"
 #include "solver/params.hpp"
 
 #include "render/frame.hpp"

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_common.hpp"
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/commands/bench_common.hpp"
+#include "app/commands/commands.hpp"
 #include "solver/params.hpp"
 
 namespace {

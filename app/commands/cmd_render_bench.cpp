@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
-#include "app/frames.hpp"
+#include "app/commands/commands.hpp"
+#include "app/pictures/profile_frames.hpp"
 #include "render/frame.hpp"
 #include "render/output.hpp"
 #include "solver/fd/fd_solver.hpp"

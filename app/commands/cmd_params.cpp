@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/commands/commands.hpp"
 
 namespace {
 int run_params(const std::vector<std::string>& args, const std::string&) {

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
-#include "app/frames.hpp"
+#include "app/commands/commands.hpp"
+#include "app/pictures/paper_figures.hpp"
 #include "render/frame.hpp"
 #include "render/output.hpp"
 #include "solver/fd/fd_solver.hpp"

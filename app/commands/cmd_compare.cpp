@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/commands/commands.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/norms.hpp"
 

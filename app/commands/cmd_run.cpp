@@ -10,8 +10,8 @@
 #include <iostream>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
-#include "app/lua_api.hpp"
+#include "app/commands/commands.hpp"
+#include "app/session/lua_session.hpp"
 
 namespace {
 using namespace adl;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/run.hpp"
-#include "app/run_frames.hpp"
+#include "app/session/run.hpp"
+#include "app/session/run_pictures.hpp"
 
 struct lua_State;
 
