@@ -20,26 +20,26 @@ int run_figures(const std::vector<std::string>& args, const std::string&) {
     throw app::UsageError("--frames, --png and --movie are for the run commands; figures writes "
                           "fig1.png and fig2.png to --out");
   const bool sized = std::find(args.begin(), args.end(), "--size") != args.end();
-  auto write = [&](const render::FrameData& frame, render::Layout layout, int w, int h,
+  auto write = [&](const render::FrameData& frame, const app::FigureFormat& format,
                    const std::string& name) {
-    if (sized) w = o.render.width, h = o.render.height;
+    const int w = sized ? o.render.width : format.width, h = sized ? o.render.height : format.height;
     render::Renderer renderer(w, h);
     const std::string path = o.out_dir + "/" + name;
-    render::write_png(path, renderer.render(frame, layout));
+    render::write_png(path, renderer.render(frame, format.layout));
     std::printf("figures: wrote %s (%dx%d)\n", path.c_str(), w, h);
   };
 
-  write(app::paper_fig1(o.params), render::Layout::PaperFig1, 1100, 960, "fig1.png");
+  write(app::paper_fig1(o.params), app::kFig1Format, "fig1.png");
 
   std::vector<double> times = o.times();
-  if (times.empty()) times = {0, 3, 5, 10, 20};
+  if (times.empty()) times = app::paper_fig2_times();
   FdSolver solver(FdConfig::from(o.params));
   std::vector<Profile> profiles;
   for (double t : times) {
     solver.advance_to(t);
     profiles.push_back(solver.profile());
   }
-  write(app::paper_fig2(profiles), render::Layout::PaperFig2, 1400, 700, "fig2.png");
+  write(app::paper_fig2(profiles), app::kFig2Format, "fig2.png");
   return 0;
 }
 }  // namespace
