@@ -13,56 +13,58 @@
 #include "app/session/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
+#include "solver/io/particles_io.hpp"
 #include "solver/sph/sph_solver.hpp"
 
 namespace {
 using namespace adl;
 
-struct Column {
-  const char* name;
-  const std::vector<double> sph::ParticleTable::*member;
-  const char* unit;
-  const char* description;
+// One row of sph_summary.csv (and of /summary in sph.h5) per output time.
+struct Row {
+  double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
+      com, rho_c, B_c, wall;
+  std::string limiter;
 };
-const Column kColumns[] = {
-    {"z_tilde", &sph::ParticleTable::z, "1 (tilde length, eq. 15)", "position"},
-    {"rho_tilde", &sph::ParticleTable::rho, "1 (tilde density)",
-     "neutral density (neutrals: summation; ions: interpolated at the ion)"},
-    {"B_tilde", &sph::ParticleTable::B, "1 (tilde field)",
-     "magnetic field (ions: frozen-in; neutrals: interpolated from the ions)"},
-    {"vd_tilde", &sph::ParticleTable::vd, "1 (tilde drift velocity)", "ion drift velocity"},
-    {"v_tilde", &sph::ParticleTable::v, "1 (tilde length per tilde time)", "particle velocity"},
-    {"mass", &sph::ParticleTable::mass, "sigma_inf", "particle mass per area"},
-    {"h", &sph::ParticleTable::h, "1 (tilde length)", "smoothing length"},
-    {"rho_i", &sph::ParticleTable::rho_i, "kg/m^3", "ion density, eq. (2)"},
-};
+const char* const kSummaryNames[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
+                                     "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
+                                     "com_z_tilde", "rho_c_tilde", "B_c_tilde", "wall_s"};
 
-void write_particles_csv(const std::string& path, const sph::ParticleTable& t, double t_tilde,
-                         double t_yr, long step) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+void write_summary_csv(const std::string& summary_path, const std::vector<Row>& rows) {
+  std::ofstream f(summary_path);
+  if (!f) throw std::runtime_error("cannot write '" + summary_path + "'");
   f.precision(10);
-  f << "# t_tilde=" << t_tilde << " t_yr=" << t_yr << " step=" << step << "\n";
-  for (const Column& c : kColumns) f << c.name << ",";
-  for (const auto& [name, values] : t.extra) f << name << ",";  // energy equation: T_K, rates
-  f << "flag,id\n";
-  for (size_t k = 0; k < t.z.size(); ++k) {
-    for (const Column& c : kColumns) f << (t.*(c.member))[k] << ",";
-    for (const auto& [name, values] : t.extra) f << values[k] << ",";
-    f << t.flag[k] << "," << t.id[k] << "\n";
-  }
-  if (!f) throw std::runtime_error("error while writing '" + path + "'");
+  for (const char* n : kSummaryNames) f << n << ",";
+  f << "limiter\n";
+  for (const Row& r : rows)
+    f << r.t << "," << r.t_yr << "," << r.steps << "," << r.dt << "," << r.mass << "," << r.flux
+      << "," << r.flux_carried << "," << r.flux_escaped << "," << r.bared << "," << r.escaped
+      << "," << r.envelope << "," << r.com << "," << r.rho_c << "," << r.B_c << "," << r.wall
+      << "," << r.limiter << "\n";
+  if (!f) throw std::runtime_error("error while writing '" + summary_path + "'");
 }
 
-void write_particles_h5(io::H5Writer& h5, const std::string& group, const sph::ParticleTable& t) {
-  h5.group(group);
-  for (const Column& c : kColumns) h5.dataset(group + "/" + c.name, t.*(c.member), c.unit, c.description);
-  for (const auto& [name, values] : t.extra)  // the unit is the name's suffix (T_K: kelvin)
-    h5.dataset(group + "/" + name, values, name.substr(name.rfind('_') + 1),
-               "energy equation: " + name);
-  h5.dataset_int(group + "/flag", t.flag, "0 cloud, 1 boundary, 2 bared, 3 envelope");
-  std::vector<int> id(t.id.begin(), t.id.end());
-  h5.dataset_int(group + "/id", id, "particle identity");
+void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows) {
+  const double Row::*cols[] = {&Row::t, &Row::t_yr, &Row::steps, &Row::dt, &Row::mass,
+                               &Row::flux, &Row::flux_carried, &Row::flux_escaped, &Row::bared,
+                               &Row::escaped, &Row::envelope, &Row::com, &Row::rho_c, &Row::B_c,
+                               &Row::wall};
+  h5.group("/summary");
+  for (size_t c = 0; c < sizeof(cols) / sizeof(cols[0]); ++c) {
+    std::vector<double> col;
+    for (const Row& r : rows) col.push_back(r.*(cols[c]));
+    h5.dataset(std::string("/summary/") + kSummaryNames[c], col, "tilde units (see name)", "summary column");
+  }
+}
+
+void write_bared_events_h5(io::H5Writer& h5, const std::vector<sph::BaredEvent>& events) {
+  if (events.empty()) return;
+  h5.group("/bared_events");
+  std::vector<double> bt, bz;
+  std::vector<int> bid;
+  for (const auto& e : events) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(int(e.id));
+  h5.dataset("/bared_events/t_tilde", bt, "1 (tilde time)", "time an ion was found bared");
+  h5.dataset("/bared_events/z_tilde", bz, "1 (tilde length)", "where");
+  h5.dataset_int("/bared_events/id", bid, "ion identity");
 }
 
 int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
@@ -95,11 +97,6 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     solver.set_progress_hook([&](double) {
       if (++steps_seen % o.render.frame_every == 0) draw();
     });
-  struct Row {
-    double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
-        com, rho_c, B_c, wall;
-    std::string limiter;
-  };
   std::vector<Row> rows;
   io::H5Writer h5(o.out_dir + "/sph.h5");
   h5.provenance(o.params, command_line);
@@ -110,16 +107,16 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     const double t_yr = t * u.time / si::yr;
     const std::string label = io::time_label(t);
     const sph::ParticleTable ions = solver.ion_table(), neutrals = solver.neutral_table();
-    write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
-    write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
+    io::write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
+    io::write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
     const std::string g = "/snapshots/t_" + label;
     h5.group(g);
     h5.attribute(g, "t_tilde", t);
     h5.attribute(g, "t_yr", t_yr);
     h5.attribute(g, "step", double(d.steps));
     h5.attribute(g, "limiter", d.limiter);
-    write_particles_h5(h5, g + "/ions", ions);
-    write_particles_h5(h5, g + "/neutrals", neutrals);
+    io::write_particles_h5(h5, g + "/ions", ions);
+    io::write_particles_h5(h5, g + "/neutrals", neutrals);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     rows.push_back({t, t_yr, double(d.steps), d.dt, d.get("neutral_mass"), d.get("flux"),
@@ -136,40 +133,9 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     log.push_back(line);
     if (pictures.wanted() && o.render.frame_every == 0) draw();
   }
-  const char* names[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
-                         "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
-                         "com_z_tilde", "rho_c_tilde", "B_c_tilde", "wall_s"};
-  const std::string summary_path = o.out_dir + "/sph_summary.csv";
-  std::ofstream f(summary_path);
-  if (!f) throw std::runtime_error("cannot write '" + summary_path + "'");
-  f.precision(10);
-  for (const char* n : names) f << n << ",";
-  f << "limiter\n";
-  for (const Row& r : rows)
-    f << r.t << "," << r.t_yr << "," << r.steps << "," << r.dt << "," << r.mass << "," << r.flux
-      << "," << r.flux_carried << "," << r.flux_escaped << "," << r.bared << "," << r.escaped
-      << "," << r.envelope << "," << r.com << "," << r.rho_c << "," << r.B_c << "," << r.wall
-      << "," << r.limiter << "\n";
-  if (!f) throw std::runtime_error("error while writing '" + summary_path + "'");
-  const double Row::*cols[] = {&Row::t, &Row::t_yr, &Row::steps, &Row::dt, &Row::mass,
-                               &Row::flux, &Row::flux_carried, &Row::flux_escaped, &Row::bared,
-                               &Row::escaped, &Row::envelope, &Row::com, &Row::rho_c, &Row::B_c,
-                               &Row::wall};
-  h5.group("/summary");
-  for (size_t c = 0; c < sizeof(cols) / sizeof(cols[0]); ++c) {
-    std::vector<double> col;
-    for (const Row& r : rows) col.push_back(r.*(cols[c]));
-    h5.dataset(std::string("/summary/") + names[c], col, "tilde units (see name)", "summary column");
-  }
-  if (!solver.bared_events().empty()) {
-    h5.group("/bared_events");
-    std::vector<double> bt, bz;
-    std::vector<int> bid;
-    for (const auto& e : solver.bared_events()) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(int(e.id));
-    h5.dataset("/bared_events/t_tilde", bt, "1 (tilde time)", "time an ion was found bared");
-    h5.dataset("/bared_events/z_tilde", bz, "1 (tilde length)", "where");
-    h5.dataset_int("/bared_events/id", bid, "ion identity");
-  }
+  write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
+  write_summary_h5(h5, rows);
+  write_bared_events_h5(h5, solver.bared_events());
   std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
               o.out_dir.c_str());
   solver.set_progress_hook(nullptr);
