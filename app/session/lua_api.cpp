@@ -21,48 +21,6 @@ struct ScriptError : std::runtime_error {
 };
 }  // namespace
 
-const std::vector<ApiFunction>& api_functions() {
-  static const std::vector<ApiFunction> f = {
-      {"get", "get(name)", "value of a parameter (number, boolean or choice string)"},
-      {"set", "set(name, value)",
-       "set a parameter (validated like --set); takes effect at the next step and is logged"},
-      {"params", "params()", "table of all parameters and their current values"},
-      {"changed", "changed()", "table of the parameters that differ from the defaults"},
-      {"solver", "solver(name)", "start the named solver ('fd', ...) at t~ = 0 with the current parameters"},
-      {"solvers", "solvers()", "list of the solver names this build knows"},
-      {"reference", "reference(name)", "run a reference solver beside the main one (shown on frames, used by error_norms())"},
-      {"time", "time()", "current time t~ of the main solver"},
-      {"time_yr", "time_yr()", "current time in years"},
-      {"advance", "advance(dt)", "advance by dt (t~, or a string with 'yr', e.g. '1e4yr')"},
-      {"advance_to", "advance_to(t)", "advance to time t (t~, or a string with 'yr')"},
-      {"advance_until", "advance_until(fn, t_max, check_every)",
-       "advance in steps of check_every until fn() returns true or t_max is reached; returns whether fn() held"},
-      {"every", "every(interval, fn)", "call fn() every interval of t~ while advancing; returns an id"},
-      {"cancel", "cancel(id)", "remove a callback registered by every()"},
-      {"profile", "profile()", "table {t, z, sigma, rho, B, vd, v} of the main solver, tilde units"},
-      {"diagnostics", "diagnostics()", "table {steps, dt, limiter, ...} of the main solver"},
-      {"error_norms", "error_norms(field [, z_max])",
-       "L1/L2/Linf norms of field ('B', 'rho', 'vd') of the main solver against the first reference"},
-      {"write_profile", "write_profile([path])", "write the main solver's profile as CSV (default <solver>_t<T>.csv)"},
-      {"snapshot", "snapshot(path)", "write an HDF5 snapshot for an exact restart"},
-      {"restore", "restore(path)", "continue from an HDF5 snapshot (solver, parameters, log)"},
-      {"frame", "frame([path [, layout]])",
-       "draw the main solver (with references and the initial state) to a PNG; default "
-       "<solver>_t<T>.png, layout profiles|particles|full"},
-      {"frame_size", "frame_size(width, height)", "pixel size of frames and movies (default 1280x720)"},
-      {"frame_units", "frame_units('tilde' | 'physical')", "axes in tilde units or AU, kg/m^3, nT, km/s"},
-      {"movie_start", "movie_start(path [, fps [, layout]])", "start a movie (ffmpeg); add frames with movie_frame()"},
-      {"movie_frame", "movie_frame()", "add the current state to the movie"},
-      {"paper_figure", "paper_figure(n, path)", "the paper's Fig. n (1, 2) from the current parameters"},
-      {"movie_stop", "movie_stop()", "finish the movie; returns the number of frames"},
-      {"log", "log(text)", "add a line to the run's log (shown on frames, kept in snapshots)"},
-      {"history", "history()", "the log as a list of strings"},
-      {"console", "console()", "hand over to the interactive console when the scene ends"},
-      {"help", "help()", "list these functions"},
-  };
-  return f;
-}
-
 struct LuaSession::Access {
   static LuaSession& self(lua_State* L) {
     return *static_cast<LuaSession*>(lua_touserdata(L, lua_upvalueindex(1)));
@@ -481,124 +439,66 @@ struct LuaSession::Access {
   }
 };
 
-LuaSession::LuaSession(Run& run, std::string out_dir)
-    : run_(run), out_dir_(std::move(out_dir)), L_(luaL_newstate()) {
-  if (!L_) throw std::runtime_error("cannot create a Lua state (out of memory)");
-  luaL_openlibs(L_);
-  const std::pair<const char*, lua_CFunction> fns[] = {
-      {"get", Access::get},           {"set", Access::set},
-      {"params", Access::params},     {"changed", Access::changed},
-      {"solver", Access::solver},     {"solvers", Access::solvers},
-      {"reference", Access::reference}, {"time", Access::time},
-      {"time_yr", Access::time_yr},   {"advance", Access::advance},
-      {"advance_to", Access::advance_to}, {"advance_until", Access::advance_until},
-      {"every", Access::every},       {"cancel", Access::cancel},
-      {"profile", Access::profile},   {"diagnostics", Access::diagnostics},
-      {"error_norms", Access::error_norms}, {"write_profile", Access::write_profile},
-      {"snapshot", Access::snapshot}, {"restore", Access::restore},
-      {"frame", Access::frame},       {"frame_size", Access::frame_size},
-      {"frame_units", Access::frame_units}, {"movie_start", Access::movie_start},
-      {"movie_frame", Access::movie_frame}, {"movie_stop", Access::movie_stop},
-      {"paper_figure", Access::paper_figure},
-      {"log", Access::log},           {"history", Access::history},
-      {"console", Access::console},   {"help", Access::help},
+const std::vector<ApiFunction>& api_functions() {
+  using A = LuaSession::Access;
+  static const std::vector<ApiFunction> f = {
+      {"get", "get(name)", "value of a parameter (number, boolean or choice string)", A::get},
+      {"set", "set(name, value)",
+       "set a parameter (validated like --set); takes effect at the next step and is logged", A::set},
+      {"params", "params()", "table of all parameters and their current values", A::params},
+      {"changed", "changed()", "table of the parameters that differ from the defaults", A::changed},
+      {"solver", "solver(name)",
+       "start the named solver ('fd', ...) at t~ = 0 with the current parameters", A::solver},
+      {"solvers", "solvers()", "list of the solver names this build knows", A::solvers},
+      {"reference", "reference(name)",
+       "run a reference solver beside the main one (shown on frames, used by error_norms())",
+       A::reference},
+      {"time", "time()", "current time t~ of the main solver", A::time},
+      {"time_yr", "time_yr()", "current time in years", A::time_yr},
+      {"advance", "advance(dt)",
+       "advance by dt (t~, or a string with 'yr', e.g. '1e4yr')", A::advance},
+      {"advance_to", "advance_to(t)",
+       "advance to time t (t~, or a string with 'yr')", A::advance_to},
+      {"advance_until", "advance_until(fn, t_max, check_every)",
+       "advance in steps of check_every until fn() returns true or t_max is reached; returns "
+       "whether fn() held", A::advance_until},
+      {"every", "every(interval, fn)",
+       "call fn() every interval of t~ while advancing; returns an id", A::every},
+      {"cancel", "cancel(id)", "remove a callback registered by every()", A::cancel},
+      {"profile", "profile()",
+       "table {t, z, sigma, rho, B, vd, v} of the main solver, tilde units", A::profile},
+      {"diagnostics", "diagnostics()",
+       "table {steps, dt, limiter, ...} of the main solver", A::diagnostics},
+      {"error_norms", "error_norms(field [, z_max])",
+       "L1/L2/Linf norms of field ('B', 'rho', 'vd') of the main solver against the first "
+       "reference", A::error_norms},
+      {"write_profile", "write_profile([path])",
+       "write the main solver's profile as CSV (default <solver>_t<T>.csv)", A::write_profile},
+      {"snapshot", "snapshot(path)", "write an HDF5 snapshot for an exact restart", A::snapshot},
+      {"restore", "restore(path)",
+       "continue from an HDF5 snapshot (solver, parameters, log)", A::restore},
+      {"frame", "frame([path [, layout]])",
+       "draw the main solver (with references and the initial state) to a PNG; default "
+       "<solver>_t<T>.png, layout profiles|particles|full", A::frame},
+      {"frame_size", "frame_size(width, height)",
+       "pixel size of frames and movies (default 1280x720)", A::frame_size},
+      {"frame_units", "frame_units('tilde' | 'physical')",
+       "axes in tilde units or AU, kg/m^3, nT, km/s", A::frame_units},
+      {"movie_start", "movie_start(path [, fps [, layout]])",
+       "start a movie (ffmpeg); add frames with movie_frame()", A::movie_start},
+      {"movie_frame", "movie_frame()", "add the current state to the movie", A::movie_frame},
+      {"paper_figure", "paper_figure(n, path)",
+       "the paper's Fig. n (1, 2 or 3) from the current parameters", A::paper_figure},
+      {"movie_stop", "movie_stop()",
+       "finish the movie; returns the number of frames", A::movie_stop},
+      {"log", "log(text)",
+       "add a line to the run's log (shown on frames, kept in snapshots)", A::log},
+      {"history", "history()", "the log as a list of strings", A::history},
+      {"console", "console()",
+       "hand over to the interactive console when the scene ends", A::console},
+      {"help", "help()", "list these functions", A::help},
   };
-  for (const auto& [name, fn] : fns) {
-    lua_pushlightuserdata(L_, this);
-    lua_pushcclosure(L_, fn, 1);
-    lua_setglobal(L_, name);
-  }
-}
-
-LuaSession::~LuaSession() { lua_close(L_); }
-
-namespace {
-void instruction_limit_hook(lua_State* L, lua_Debug*) {
-  luaL_error(L, "instruction limit of the sandbox reached");
-}
-}  // namespace
-
-void LuaSession::sandbox(long instructions, double t_max) {
-  sandbox_ = true;
-  t_max_ = t_max;
-  for (const char* g : {"os", "io", "require", "dofile", "loadfile", "package", "debug", "collectgarbage"}) {
-    lua_pushnil(L_);
-    lua_setglobal(L_, g);
-  }
-  lua_sethook(L_, instruction_limit_hook, LUA_MASKCOUNT, int(std::min<long>(instructions, 1L << 30)));
-}
-
-void LuaSession::set_locked(const std::string& name, const std::string& value) {
-  run_.set(name, value);
-  locked_.push_back(name);
-}
-
-void LuaSession::set_locked(const std::string& nv) {
-  const size_t eq = nv.find('=');
-  if (eq == std::string::npos || eq == 0) throw ParamError("expected NAME=VALUE, got '" + nv + "'");
-  set_locked(nv.substr(0, eq), nv.substr(eq + 1));
-}
-
-std::string LuaSession::output_path(const std::string& name) const {
-  if (out_dir_.empty() || std::filesystem::path(name).is_absolute()) return name;
-  return (std::filesystem::path(out_dir_) / name).string();
-}
-
-namespace {
-int traceback(lua_State* L) {
-  const char* msg = lua_tostring(L, 1);
-  luaL_traceback(L, L, msg ? msg : "error", 1);
-  return 1;
-}
-bool finish(lua_State* L, int status, std::string* error, int base) {
-  if (status == LUA_OK) return true;
-  if (error) *error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "unknown Lua error";
-  lua_settop(L, base);
-  return false;
-}
-}  // namespace
-
-bool LuaSession::run_file(const std::string& path, std::string* error) {
-  const int base = lua_gettop(L_);
-  lua_pushcfunction(L_, traceback);
-  int status = luaL_loadfile(L_, path.c_str());
-  if (status == LUA_OK) status = lua_pcall(L_, 0, 0, base + 1);
-  const bool ok = finish(L_, status, error, base);
-  lua_settop(L_, base);
-  return ok;
-}
-
-bool LuaSession::run_string(const std::string& code, const std::string& chunk_name,
-                            std::string* error, bool print_results) {
-  const int base = lua_gettop(L_);
-  lua_pushcfunction(L_, traceback);
-  int status = LUA_ERRSYNTAX;
-  if (print_results) {  // console: try it as an expression first, like the lua REPL
-    const std::string expr = "return " + code;
-    status = luaL_loadbuffer(L_, expr.data(), expr.size(), chunk_name.c_str());
-    if (status != LUA_OK) lua_pop(L_, 1);
-  }
-  if (status != LUA_OK) status = luaL_loadbuffer(L_, code.data(), code.size(), chunk_name.c_str());
-  if (status == LUA_OK) status = lua_pcall(L_, 0, LUA_MULTRET, base + 1);
-  if (status == LUA_OK && print_results) {
-    for (int i = base + 2; i <= lua_gettop(L_); ++i) {
-      std::printf("%s%s", i > base + 2 ? "\t" : "", luaL_tolstring(L_, i, nullptr));
-      lua_pop(L_, 1);
-    }
-    if (lua_gettop(L_) > base + 1) std::printf("\n");
-  }
-  const bool ok = finish(L_, status, error, base);
-  lua_settop(L_, base);
-  return ok;
-}
-
-std::vector<std::string> LuaSession::completions(const std::string& prefix) const {
-  std::vector<std::string> out;
-  for (const auto& f : api_functions())
-    if (std::string(f.name).rfind(prefix, 0) == 0) out.push_back(f.name);
-  for (const auto& p : param_table())
-    if (p.name.rfind(prefix, 0) == 0) out.push_back(p.name);
-  return out;
+  return f;
 }
 
 }  // namespace adl::app

@@ -1,6 +1,7 @@
 #pragma once
 // The Lua 5.4 scripting API of adlayer (docs/scripting.md): scenes are Lua scripts,
-// the console evaluates the same calls line by line.
+// the console evaluates the same calls line by line. The session's state and its running
+// of chunks are in lua_session.cpp, the functions of the API in lua_api.cpp.
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,12 +13,16 @@ struct lua_State;
 
 namespace adl::app {
 
+// One function of the API: its Lua name, how it is called, its one-line documentation and
+// the C function behind it (a closure over the LuaSession).
 struct ApiFunction {
   const char* name;
   const char* signature;
   const char* doc;
+  int (*function)(lua_State*);
 };
-// Every function of the API with its one-line documentation (help(), docs, completion).
+// Every function of the API (app/session/lua_api.cpp): registered in each session, listed
+// by help(), completed in the console.
 const std::vector<ApiFunction>& api_functions();
 
 class LuaSession {
