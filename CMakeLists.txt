@@ -61,6 +61,11 @@ find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
 target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
                       Threads::Threads)
 
+# --- window/: the live window of `adlayer view` (SDL2), on app's session and pictures --
+# Before app/, which links it when it is built (its library targets are named here and
+# defined in app/).
+add_subdirectory(window)
+
 # --- app/: the adlayer program, its pictures (adl_pictures) and session (adl_session) --
 add_subdirectory(app)
 

@@ -24,14 +24,8 @@ target_link_libraries(adlayer PRIVATE adl_session adl_pictures adl_cli adl_rende
                       PkgConfig::READLINE)
 # The binary sits at the top of the build tree so the README commands can call build/adlayer.
 set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# adlayer view (docs/window.md): optional, needs SDL2 (libsdl2-dev).
-option(ADL_WITH_SDL "build adlayer view when SDL2 is found" ON)
-if(ADL_WITH_SDL)
-  pkg_check_modules(SDL2 QUIET IMPORTED_TARGET sdl2)
-endif()
-if(SDL2_FOUND)
-  target_link_libraries(adlayer PRIVATE PkgConfig::SDL2)
+# adlayer view (docs/window.md) when window/ is built (SDL2 found).
+if(TARGET adl_window)
+  target_link_libraries(adlayer PRIVATE adl_window)
   target_compile_definitions(adlayer PRIVATE ADL_HAVE_SDL=1)
-else()
-  message(STATUS "adlayer view is left out (needs SDL2 from libsdl2-dev)")
 endif()

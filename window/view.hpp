@@ -1,0 +1,31 @@
+#pragma once
+// The live window of `adlayer view` (docs/window.md): the scene's frame, drawn by the
+// headless renderer (same OSMesa + Dear ImGui path, same pixels) and shown through SDL2's
+// software renderer, beside a control panel (controls_panel.hpp) that takes the mouse.
+// Slider changes and the lines typed on standard input go through the same Lua set() path
+// as the console, so they are logged with their time.
+#include <string>
+#include <vector>
+
+namespace adl::window {
+
+struct ViewOptions {
+  std::string scene, out_dir = ".";
+  std::vector<std::string> sets;  // NAME=VALUE, already validated
+  int width = 1280, height = 720;
+  std::string layout = "full";
+  bool physical = false;
+  bool start_paused = false;
+  double speed = 1.0;        // t~ per second of wall time
+  double step = 0.02;        // t~ of one step: the window can show a new state every step
+  double hold_at = -1;       // pause when t~ reaches this (tests, demonstrations)
+  std::string dump_frame;    // at the hold: the window's frame pixels, read back from SDL
+  std::string dump_headless; // at the hold: the same state rendered headlessly
+  bool print_controls = false;
+};
+
+// Opens the window, runs the scene in it and goes on live until the window is closed;
+// returns the exit status. Throws std::runtime_error when no window can be opened.
+int show(const ViewOptions& options);
+
+}  // namespace adl::window
