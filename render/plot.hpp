@@ -1,7 +1,9 @@
 #pragma once
 // Plot panels and the particle strip, drawn into an ImGui draw list in pixel
 // coordinates (y down): axes, nice ticks, tick labels, log scales, lines, dashes,
-// points, shaded bands, legend, notes.
+// points, shaded bands, legend, notes. The canvas in canvas.cpp, axes and ticks in
+// plot_axes.cpp, lines and points in plot_lines.cpp, legend and notes in plot_legend.cpp,
+// panels (and shading) in plot.cpp, the strip in plot_strip.cpp.
 #include <string>
 #include <vector>
 
