@@ -17,6 +17,8 @@
 #include <string>
 #include <thread>
 
+#include "tests/run_binary.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -32,14 +34,7 @@ bool have_program(const std::string& name) {
   return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
 }
 
-std::string command_output(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[1024];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  pclose(p);
-  return out;
-}
+std::string command_output(const std::string& cmd) { return adl::testing::run_command(cmd).output; }
 
 // A child process running `command` with sh, output to a file, stdin from /dev/null.
 class Process {

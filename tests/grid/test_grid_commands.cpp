@@ -2,8 +2,6 @@
 // target first).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,18 +17,14 @@ using namespace adl;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = adl::testing::CommandResult;
 
 Result run_adlayer(const std::string& args) {
   if (!fs::exists(ADL_BINARY)) {
     ADD_FAILURE() << ADL_BINARY << " not found: build the adlayer target before these tests";
     return {-1, ""};
   }
-  const adl::testing::CommandResult r = adl::testing::run_command(std::string(ADL_BINARY) + " " + args);
-  return {r.code, r.output};
+  return adl::testing::run_adlayer(args);
 }
 
 fs::path scratch(const std::string& name) {
@@ -60,7 +54,7 @@ TEST(GridCommand, WritesProfilesSummaryAndHdf5) {
   const fs::path out = scratch("run");
   const Result r = run_adlayer("grid --set grid_points=200 --set grid_edge=truncated --times 0.1,0.2 --out " +
                                out.string());
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"grid_t0.1.csv", "grid_t0.2.csv", "grid_summary.csv", "grid.h5"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "grid_t0.2.csv");
@@ -79,13 +73,13 @@ TEST(GridCommand, WritesProfilesSummaryAndHdf5) {
 TEST(GridCommand, BadInputGivesAMessageAndNonZeroExit) {
   const fs::path out = scratch("bad");
   Result r = run_adlayer("grid --set grid_points=3 --times 1 --out " + out.string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("grid_points"), std::string::npos) << r.output;
   r = run_adlayer("grid --set grid_edge=open --times 1 --out " + out.string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("surface"), std::string::npos) << r.output;
   r = run_adlayer("grid --out " + out.string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("--times"), std::string::npos) << r.output;
 }
 
@@ -95,15 +89,15 @@ TEST(CompareCommand, ExitsNonZeroAboveTolerance) {
   write_initial_profile(dir / "b.csv", 1e-3);
   const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string();
   Result r = run_adlayer("compare " + a + " " + a + " --tol 1e-12");
-  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
   // B differs by 1e-3 relative: L1_rel = 1e-3; rho does not differ.
   r = run_adlayer("compare " + b + " " + a + " --fields B_tilde --norm L1_rel --tol 2e-3");
-  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
   r = run_adlayer("compare " + b + " " + a + " --fields B_tilde --norm L1_rel --tol 5e-4");
-  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("ABOVE TOL"), std::string::npos) << r.output;
   r = run_adlayer("compare " + b + " " + a + " --fields rho_tilde,vd_tilde --zmax 4 --tol 1e-12");
-  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("vd_tilde"), std::string::npos) << r.output;
 }
 
@@ -112,14 +106,14 @@ TEST(CompareCommand, BadInputGivesAMessageAndNonZeroExit) {
   write_initial_profile(dir / "a.csv", 0.0);
   const std::string a = (dir / "a.csv").string();
   Result r = run_adlayer("compare " + a);
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   r = run_adlayer("compare " + a + " " + a + " --fields no_such_column");
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("no_such_column"), std::string::npos) << r.output;
   r = run_adlayer("compare " + a + " " + (dir / "missing.csv").string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   r = run_adlayer("compare " + a + " " + a + " --tol -1");
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
   r = run_adlayer("compare " + a + " " + a + " --norm L7");
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.code, 0);
 }

@@ -1,7 +1,6 @@
 // The picture options of `adlayer fd` and `adlayer figures`, end to end through the
 // binary: frames, last PNG, movie, determinism across runs, and refusal of bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -17,15 +16,12 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = adl::testing::CommandResult;
 
+// adlayer ARGS, with the environment variables `env` ("NAME=VALUE ...") when given.
 Result run(const std::string& args, const std::string& env = "") {
-  const auto r = adl::testing::run_command((env.empty() ? "" : "/usr/bin/env " + env + " ") +
-                                           ADL_BINARY + " " + args);
-  return {r.code, r.output};
+  return adl::testing::run_command((env.empty() ? "" : "/usr/bin/env " + env + " ") + ADL_BINARY +
+                                   " " + args);
 }
 
 fs::path temp_dir(const std::string& name) {

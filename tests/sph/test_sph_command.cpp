@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/run_binary.hpp"
+
 namespace {
 
 std::string first_lines(const std::string& path, int n) {
@@ -16,10 +18,11 @@ std::string first_lines(const std::string& path, int n) {
   return out;
 }
 
+// adlayer ARGS with its output written to `log`; returns the exit status.
 int run(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(ADL_BINARY) + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const adl::testing::CommandResult r = adl::testing::run_adlayer(args);
+  std::ofstream(log) << r.output;
+  return r.code;
 }
 
 }  // namespace
