@@ -62,8 +62,8 @@ target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgCo
                       Threads::Threads)
 
 # --- window/: the live window of `adlayer view` (SDL2), on app's session and pictures --
-# Before app/, which links it when it is built (its library targets are named here and
-# defined in app/).
+# Before app/, so that app/ can link adl_window when it exists; the app libraries it
+# links (adl_session, adl_pictures) are defined in app/ (names resolve at generation).
 add_subdirectory(window)
 
 # --- app/: the adlayer program, its pictures (adl_pictures) and session (adl_session) --
