@@ -9,7 +9,6 @@
 
 namespace adl::app {
 
-using render::Color;
 using render::Panel;
 using render::Series;
 using render::SeriesStyle;
