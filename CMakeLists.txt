@@ -54,36 +54,22 @@ endif()
 
 # --- render/: drawing only, knows no physics ---------------------------------
 file(GLOB_RECURSE ADL_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
-if(ADL_RENDER_SOURCES)
-  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-  add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
-  target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
-  find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
-  target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
-                        Threads::Threads)
-  # app/frames.cpp (solver output -> FrameData, picture outputs) also as a library of
-  # its own, so that tests/render/test_render_frames tests it without the program.
-  add_library(adl_frames STATIC ${CMAKE_SOURCE_DIR}/app/frames.cpp)
-  target_compile_definitions(adl_frames PUBLIC ADL_HAVE_RENDER=1)
-  target_link_libraries(adl_frames PUBLIC adl_core adl_render)
-  # Deferred to the end of this file, when the test targets exist:
-  # test_render_cli runs the adlayer binary (build it first); test_render_frames needs
-  # adl_frames.
-  function(adl_render_test_extras)
-    if(TARGET test_render_cli AND TARGET adlayer)
-      add_dependencies(test_render_cli adlayer)
-    endif()
-    if(TARGET test_render_frames)
-      target_link_libraries(test_render_frames PRIVATE adl_frames)
-    endif()
-  endfunction()
-  cmake_language(DEFER CALL adl_render_test_extras)
-endif()
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
+target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
+find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
+target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
+                      Threads::Threads)
 
-# --- app/: the adlayer program -------------------------------------------------
+# --- window/: the live window of `adlayer view` (SDL2), on app's session and pictures --
+# Before app/, so that app/ can link adl_window when it exists; the app libraries it
+# links (adl_session, adl_pictures) are defined in app/ (names resolve at generation).
+add_subdirectory(window)
+
+# --- app/: the adlayer program, its pictures (adl_pictures) and session (adl_session) --
 add_subdirectory(app)
 
 # --- benchmarks (Google Benchmark; results in docs/benchmarks.md) ---------------

@@ -1,0 +1,150 @@
+// adlayer sph: two-fluid SPH of the layer (paper section 3, Fig. 3).
+// Writes per output time DIR/sph_ions_t<T>.csv and DIR/sph_neutrals_t<T>.csv, then
+// DIR/sph_summary.csv and DIR/sph.h5 (the same data with units).
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/cli.hpp"
+#include "app/commands/commands.hpp"
+#include "app/pictures/picture_output.hpp"
+#include "app/pictures/sph_frame.hpp"
+#include "app/session/run.hpp"
+#include "solver/io/csv.hpp"
+#include "solver/io/hdf5_file.hpp"
+#include "solver/io/particles_io.hpp"
+#include "solver/sph/sph_solver.hpp"
+
+namespace {
+using namespace adl;
+
+// One row of sph_summary.csv (and of /summary in sph.h5) per output time.
+struct Row {
+  double t, t_yr, steps, dt, mass, flux, flux_carried, flux_escaped, bared, escaped, envelope,
+      com, rho_c, B_c, wall;
+  std::string limiter;
+};
+const char* const kSummaryNames[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "neutral_mass", "flux",
+                                     "flux_carried", "flux_escaped", "bared", "escaped", "envelope",
+                                     "com_z_tilde", "rho_c_tilde", "B_c_tilde", "wall_s"};
+
+void write_summary_csv(const std::string& summary_path, const std::vector<Row>& rows) {
+  std::ofstream f(summary_path);
+  if (!f) throw std::runtime_error("cannot write '" + summary_path + "'");
+  f.precision(10);
+  for (const char* n : kSummaryNames) f << n << ",";
+  f << "limiter\n";
+  for (const Row& r : rows)
+    f << r.t << "," << r.t_yr << "," << r.steps << "," << r.dt << "," << r.mass << "," << r.flux
+      << "," << r.flux_carried << "," << r.flux_escaped << "," << r.bared << "," << r.escaped
+      << "," << r.envelope << "," << r.com << "," << r.rho_c << "," << r.B_c << "," << r.wall
+      << "," << r.limiter << "\n";
+  if (!f) throw std::runtime_error("error while writing '" + summary_path + "'");
+}
+
+void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows) {
+  const double Row::*cols[] = {&Row::t, &Row::t_yr, &Row::steps, &Row::dt, &Row::mass,
+                               &Row::flux, &Row::flux_carried, &Row::flux_escaped, &Row::bared,
+                               &Row::escaped, &Row::envelope, &Row::com, &Row::rho_c, &Row::B_c,
+                               &Row::wall};
+  h5.group("/summary");
+  for (size_t c = 0; c < sizeof(cols) / sizeof(cols[0]); ++c) {
+    std::vector<double> col;
+    for (const Row& r : rows) col.push_back(r.*(cols[c]));
+    h5.dataset(std::string("/summary/") + kSummaryNames[c], col, "tilde units (see name)", "summary column");
+  }
+}
+
+void write_bared_events_h5(io::H5Writer& h5, const std::vector<sph::BaredEvent>& events) {
+  if (events.empty()) return;
+  h5.group("/bared_events");
+  std::vector<double> bt, bz;
+  std::vector<int> bid;
+  for (const auto& e : events) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(int(e.id));
+  h5.dataset("/bared_events/t_tilde", bt, "1 (tilde time)", "time an ion was found bared");
+  h5.dataset("/bared_events/z_tilde", bz, "1 (tilde length)", "where");
+  h5.dataset_int("/bared_events/id", bid, "ion identity");
+}
+
+int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
+  app::RunOptions o = app::parse_run_options(args);
+  if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
+  app::prepare_out_dir(o.out_dir);
+  const TildeUnits u = o.params.tilde_units();
+  const auto wall0 = std::chrono::steady_clock::now();
+  sph::SphSolver solver(o.params);
+  std::printf("sph: N = %ld, %s, time step %s, integrator %s; relaxed the initial layer in %ld "
+              "steps\n", o.params.integer("sph_particles"),
+              o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
+              o.params.choice("sph_integrator").c_str(), solver.relax_steps());
+  // Frames: per output time, or every --frame-every steps (from the per-step hook), with the
+  // quasi-static fd solution at the same time as the reference line.
+  app::PictureOutput pictures(o.render, "sph");
+  const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
+  const Profile initial = solver.profile();
+  const Diagnostics first = solver.diagnostics();
+  app::ParticleTrails trails;
+  std::vector<std::string> log;
+  auto draw = [&] {
+    reference->advance_to(solver.time());
+    pictures.add(app::sph_frame(solver, o.params, u, o.render.physical_units,
+                                {{"fd (quasi-static)", reference->profile()}}, initial, first, log,
+                                &trails));
+  };
+  long steps_seen = 0;
+  if (pictures.wanted() && o.render.frame_every > 0)
+    solver.set_progress_hook([&](double) {
+      if (++steps_seen % o.render.frame_every == 0) draw();
+    });
+  std::vector<Row> rows;
+  io::H5Writer h5(o.out_dir + "/sph.h5");
+  h5.provenance(o.params, command_line);
+  h5.attribute("/provenance", "solver", std::string("sph"));
+  for (double t : o.times()) {
+    solver.advance_to(t);
+    const Diagnostics d = solver.diagnostics();
+    const double t_yr = t * u.time / si::yr;
+    const std::string label = io::time_label(t);
+    const sph::ParticleTable ions = solver.ion_table(), neutrals = solver.neutral_table();
+    io::write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
+    io::write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
+    const std::string g = "/snapshots/t_" + label;
+    h5.group(g);
+    h5.attribute(g, "t_tilde", t);
+    h5.attribute(g, "t_yr", t_yr);
+    h5.attribute(g, "step", double(d.steps));
+    h5.attribute(g, "limiter", d.limiter);
+    io::write_particles_h5(h5, g + "/ions", ions);
+    io::write_particles_h5(h5, g + "/neutrals", neutrals);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    rows.push_back({t, t_yr, double(d.steps), d.dt, d.get("neutral_mass"), d.get("flux"),
+                    d.get("flux_carried"), d.get("flux_escaped"), d.get("bared_events"),
+                    d.get("escaped"), d.get("envelope"), d.get("com_z"), d.get("rho_c"),
+                    d.get("B_c"), wall, d.limiter});
+    std::printf("sph: t~ = %-8g (%.4g yr)  steps = %ld  dt~ = %.3g (%s)  rho_c~ = %.5f  B_c~ = "
+                "%.5f  flux = %.7f  bared = %g  wall = %.1f s\n", t, t_yr, d.steps, d.dt,
+                d.limiter.c_str(), d.get("rho_c"), d.get("B_c"), d.get("flux"),
+                d.get("bared_events"), wall);
+    char line[160];
+    std::snprintf(line, sizeof line, "t~ = %g: %ld steps, B_c~ = %.5f, bared %g", t, d.steps,
+                  d.get("B_c"), d.get("bared_events"));
+    log.push_back(line);
+    if (pictures.wanted() && o.render.frame_every == 0) draw();
+  }
+  write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
+  write_summary_h5(h5, rows);
+  write_bared_events_h5(h5, solver.bared_events());
+  std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
+              o.out_dir.c_str());
+  solver.set_progress_hook(nullptr);
+  pictures.finish();
+  return 0;
+}
+}  // namespace
+
+ADL_COMMAND("sph",
+            "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--frame-every K] "
+            "[--png FILE] [--movie FILE.mp4] [--fps N] [--layout NAME] [--size WxH] [--units U]",
+            "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)", run_sph);

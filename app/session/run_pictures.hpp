@@ -1,0 +1,47 @@
+#pragma once
+// Pictures of a Run for scenes, the console and the window: frame() PNGs and movies of the
+// main solver with its references and its initial state, and the paper's figures from the
+// run's parameters (app/pictures/ builds the frames).
+#include <memory>
+#include <string>
+
+#include "app/session/run.hpp"
+#include "render/frame.hpp"
+#include "render/frame_data.hpp"
+#include "render/output.hpp"
+
+namespace adl::app {
+
+class ParticleTrails;
+
+class RunPictures {
+ public:
+  RunPictures();
+  ~RunPictures();
+  // Each throws std::runtime_error with a clear message (no renderer built, no ffmpeg, ...).
+  void set_size(int width, int height);
+  void set_physical_units(bool physical) { physical_ = physical; }
+  void frame(Run& run, const std::string& path, const std::string& layout);
+  void movie_start(const std::string& path, int fps, const std::string& layout);
+  void movie_frame(Run& run);
+  int movie_stop();  // frames written
+  // The paper's figure n (1: initial layer; 2: fd at t~ = 0, 3, 5, 10, 20; 3: sph and fd B(z)
+  // at t = 0 and 5.65e4 yr) from the run's
+  // parameters, in its own layout and size (as `adlayer figures` draws it).
+  void paper_figure(int n, Run& run, const std::string& path);
+  bool recording() const;
+  // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
+  // view shows it too).
+  render::FrameData build(Run& run);
+
+ private:
+  render::Renderer& renderer();
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::MovieWriter> movie_;
+  render::Layout movie_layout_ = render::Layout::Profiles;
+  int width_ = 1280, height_ = 720;
+  bool physical_ = false;
+  std::unique_ptr<ParticleTrails> trails_;
+};
+
+}  // namespace adl::app
