@@ -26,9 +26,23 @@ void Solver::restore(const SolverState&) {
   throw std::runtime_error("solver '" + name() + "' cannot restore snapshots yet");
 }
 
-std::vector<std::string> Solver::update_parameters(const Params&,
-                                                   const std::vector<std::string>& changed) {
-  return changed;  // nothing applied mid-run
+void Solver::update_parameters(const Params&, const std::vector<std::string>& names) {
+  if (!names.empty()) throw_not_mid_run(names.front(), name());
+}
+
+std::vector<std::string> mid_run_names(const std::vector<std::string>& changed,
+                                       const std::string& solver) {
+  std::vector<std::string> out;
+  for (const auto& name : changed) {
+    const ParamSpec* spec = find_param(name);
+    if (spec && spec->acts_mid_run_in(solver)) out.push_back(name);
+  }
+  return out;
+}
+
+void throw_not_mid_run(const std::string& parameter, const std::string& solver) {
+  throw std::logic_error("parameter '" + parameter + "' is marked mid-run for solver '" +
+                         solver + "' in the parameter table, but the solver does not apply it");
 }
 
 }  // namespace adl

@@ -64,10 +64,11 @@ class Solver {
   // Exact restarts. The defaults throw std::runtime_error naming the solver.
   virtual SolverState snapshot() const;
   virtual void restore(const SolverState& state);
-  // A parameter changed mid-run: take what can change now into effect at the next step.
-  // Returns the names in `changed` that this solver cannot change mid-run (they act on restart).
-  virtual std::vector<std::string> update_parameters(const class Params& params,
-                                                     const std::vector<std::string>& changed);
+  // Parameters changed mid-run take effect from the next step. `names` are those whose
+  // mid-run column in the parameter table lists this solver (mid_run_names); the others act
+  // on restart. A listed name the solver does not apply is a table/solver mismatch:
+  // std::logic_error (tests/app/test_mid_run.cpp tries every one).
+  virtual void update_parameters(const class Params& params, const std::vector<std::string>& names);
   // Called with the current t~ after every step (progress display); empty = none.
   void set_progress_hook(std::function<void(double)> hook) { progress_ = std::move(hook); }
 
@@ -79,5 +80,10 @@ class Solver {
  private:
   std::function<void(double)> progress_;
 };
+
+// The names in `changed` that act mid-run in `solver` (the parameter table's mid-run column).
+std::vector<std::string> mid_run_names(const std::vector<std::string>& changed,
+                                       const std::string& solver);
+[[noreturn]] void throw_not_mid_run(const std::string& parameter, const std::string& solver);
 
 }  // namespace adl

@@ -82,8 +82,15 @@ void ControlsPanel::draw(const PanelState& state) {
     if (!ImGui::CollapsingHeader(group.c_str(), group == "layer" ? ImGuiTreeNodeFlags_DefaultOpen : 0))
       continue;
     const auto& table = param_table();
+    const std::string solver = run.has_solver() ? run.solver().name() : "";
     for (size_t i = 0; i < table.size(); ++i)
-      if (table[i].group == group) parameter_control(table[i], run.params().value_at(i));
+      if (table[i].group == group) {
+        // the table's mid-run column: a change of a dimmed one acts when the solver restarts
+        const bool dimmed = !solver.empty() && !table[i].acts_mid_run_in(solver);
+        if (dimmed) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, 0.6f);
+        parameter_control(table[i], run.params().value_at(i));
+        if (dimmed) ImGui::PopStyleVar();
+      }
   }
   ImGui::PopItemWidth();
   ImGui::PopStyleColor();
@@ -138,7 +145,8 @@ void ControlsPanel::parameter_control(const ParamSpec& spec, double current) {
                         float(std::max(1e-3, std::fabs(value) * 0.01)), &lo, &hi, "%.4g", flags);
     }
     if (spec.kind == ParamKind::Integer) value = std::round(value);
-    if (ImGui::IsItemHovered() && !spec.doc.empty()) ImGui::SetTooltip("%s", spec.doc.c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s\nchanges mid-run in: %s", spec.doc.c_str(), describe_mid_run(spec).c_str());
     report_control(spec.name);
     if (ImGui::IsItemActive()) editing_[spec.name] = value;
     if (ImGui::IsItemDeactivatedAfterEdit()) actions_.set_parameter(spec, value);

@@ -91,10 +91,12 @@ std::vector<Solver*> Run::references() {
 
 void Run::apply_pending() {
   if (pending_.empty() || !solver_) return;
-  const std::vector<std::string> later = solver_->update_parameters(params_, pending_);
-  for (auto& r : references_) r->update_parameters(params_, pending_);
-  for (const auto& name : later)
-    log_.push_back({time(), name + " cannot change mid-run in solver " + solver_->name() +
+  // the parameter table's mid-run column says which changes act now in which solver
+  solver_->update_parameters(params_, mid_run_names(pending_, solver_->name()));
+  for (auto& r : references_) r->update_parameters(params_, mid_run_names(pending_, r->name()));
+  for (const auto& name : pending_)
+    if (!find_param(name)->acts_mid_run_in(solver_->name()))
+      log_.push_back({time(), name + " cannot change mid-run in solver " + solver_->name() +
                                 "; it acts when the solver is restarted"});
   pending_.clear();
 }

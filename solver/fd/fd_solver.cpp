@@ -293,19 +293,16 @@ void FdSolver::restore(const SolverState& st) {
   compute_B(phi_, B_);
 }
 
-std::vector<std::string> FdSolver::update_parameters(const Params& p,
-                                                     const std::vector<std::string>& changed) {
-  std::vector<std::string> not_applied;
-  for (const auto& name : changed) {
+void FdSolver::update_parameters(const Params& p, const std::vector<std::string>& names) {
+  for (const auto& name : names) {
     if (name == "ion_c_prime") {
       cfg_.eps = p.tilde_units().eps_tilde;
     } else if (name == "fd_dt_max") {
       cfg_.dt_max = dt_max_ = p.real("fd_dt_max");
-    } else {
-      not_applied.push_back(name);
+    } else if (find_param(name)->group != "thermal") {  // thermal: FdThermalSolver's
+      throw_not_mid_run(name, this->name());
     }
   }
-  return not_applied;
 }
 
 }  // namespace adl

@@ -38,9 +38,8 @@ class FdSolver final : public Solver {
   Diagnostics diagnostics() const override;
   SolverState snapshot() const override;
   void restore(const SolverState& state) override;
-  // Mid-run: ion_c_prime (through eps~) and fd_dt_max; the rest acts on restart.
-  std::vector<std::string> update_parameters(const Params& params,
-                                             const std::vector<std::string>& changed) override;
+  // Mid-run changes: the parameters whose mid-run column lists this solver.
+  void update_parameters(const Params& params, const std::vector<std::string>& names) override;
 
   // Half-layer flux integral, int_0^inf B~ dz~ = int_0^1 Phi ds (discrete sum).
   double flux() const;

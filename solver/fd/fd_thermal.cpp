@@ -113,24 +113,16 @@ void FdThermalSolver::restore(const SolverState& st) {
   T_ = T;
 }
 
-std::vector<std::string> FdThermalSolver::update_parameters(const Params& p,
-                                                            const std::vector<std::string>& changed) {
-  // Thermal parameters act at once; the rest as the fd solver allows. A parameter that
-  // cannot change mid-run keeps its old value here too, so heating and dynamics agree.
+void FdThermalSolver::update_parameters(const Params& p, const std::vector<std::string>& names) {
+  // The heating and cooling read params_, the dynamics fd_: both take the same changes (a
+  // parameter that acts on restart keeps its old value in both).
   std::vector<std::string> to_fd;
-  for (const auto& name : changed) {
-    const ParamSpec* spec = find_param(name);
-    if (spec && spec->group == "thermal" && name != "energy_equation")
-      params_.set(name, p.real(name));
-    else
-      to_fd.push_back(name);
+  for (const auto& name : names) {
+    params_.set(name, p.real(name));
+    if (find_param(name)->group != "thermal") to_fd.push_back(name);
   }
-  const std::vector<std::string> not_applied = fd_.update_parameters(p, to_fd);
-  for (const auto& name : to_fd)
-    if (std::find(not_applied.begin(), not_applied.end(), name) == not_applied.end())
-      params_.set(name, p.real(name));
+  fd_.update_parameters(p, to_fd);
   cfg_ = thermal::ThermalConfig::from(params_);
-  return not_applied;
 }
 
 }  // namespace adl

@@ -28,8 +28,8 @@ class FdThermalSolver final : public Solver {
   Diagnostics diagnostics() const override;
   SolverState snapshot() const override;
   void restore(const SolverState& state) override;
-  std::vector<std::string> update_parameters(const Params& params,
-                                             const std::vector<std::string>& changed) override;
+  // Mid-run changes: the parameters whose mid-run column lists this solver.
+  void update_parameters(const Params& params, const std::vector<std::string>& names) override;
   const std::vector<double>& temperature() const { return T_; }
   double initial_temperature() const { return T0_; }
 

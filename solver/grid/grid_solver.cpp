@@ -444,10 +444,8 @@ void GridSolver::restore(const SolverState& st) {
   set_edge_coefficient();
 }
 
-std::vector<std::string> GridSolver::update_parameters(const Params& p,
-                                                       const std::vector<std::string>& changed) {
-  std::vector<std::string> not_applied;
-  for (const auto& name : changed) {
+void GridSolver::update_parameters(const Params& p, const std::vector<std::string>& names) {
+  for (const auto& name : names) {
     if (name == "ion_c_prime") {
       cfg_.eps = p.tilde_units().eps_tilde;
     } else if (name == "grid_dt_max") {
@@ -463,14 +461,12 @@ std::vector<std::string> GridSolver::update_parameters(const Params& p,
       cfg_.time_ratio = u.dyn_time / u.time * p.real(name);
       r2_ = cfg_.time_ratio * cfg_.time_ratio;
     } else {
-      not_applied.push_back(name);
-      continue;
+      throw_not_mid_run(name, this->name());
     }
     // A change of the right-hand side restarts BDF2 with one implicit Euler step.
     if (name != "grid_dt_max") history_valid_ = false;
   }
   set_edge_coefficient();
-  return not_applied;
 }
 
 }  // namespace adl

@@ -54,10 +54,8 @@ class GridSolver final : public Solver {
   Diagnostics diagnostics() const override;
   SolverState snapshot() const override;
   void restore(const SolverState& state) override;
-  // Mid-run: grid_dt_max, grid_viscosity, grid_viscosity_linear, grid_drift,
-  // grid_time_ratio_scale and ion_c_prime (eps~) act at the next step; the rest on restart.
-  std::vector<std::string> update_parameters(const Params& params,
-                                             const std::vector<std::string>& changed) override;
+  // Mid-run changes: the parameters whose mid-run column lists this solver.
+  void update_parameters(const Params& params, const std::vector<std::string>& names) override;
 
   // Half-layer flux int_0 B dz = sum Phi_i vol_i.
   double flux() const;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "solver/physics/layer.hpp"
+#include "solver/sph/params.hpp"
 #include "solver/sph/sph_common.hpp"
 
 namespace adl::sph {
@@ -19,19 +21,13 @@ SphConfig SphConfig::from(const Params& p) {
   c.gamma_ad = p.real("gamma_ad") / u.gamma_ad;
   c.ion_c = p.real("ion_c") / std::sqrt(u.density);              // kg^1/2 m^-3/2 = density^1/2
   c.ion_c_prime = p.real("ion_c_prime") / std::pow(u.density, 2.5);  // density^5/2
-  c.z_inf = c.sound_speed * std::sqrt((1.0 + c.alpha0) / (2.0 * si::pi * kG * c.rho0));
+  c.z_inf = layer::z_inf(c.sound_speed, c.rho0, c.alpha0, kG);
   c.sigma_inf = c.rho0 * c.z_inf;  // int_0^inf rho0 sech^2(z/z_inf) dz
   c.drift = p.boolean("sph_drift");
   c.gravity = p.boolean("sph_gravity");
-  c.drift_formula = p.choice("sph_drift_formula") == "eq23" ? DriftFormula::Eq23
-                                                            : DriftFormula::Eq24;
-  const std::string ts = p.choice("sph_timestep");
-  c.timestep = ts == "paper" ? TimestepMode::Paper
-               : ts == "rkl2"    ? TimestepMode::Rkl2
-               : ts == "implicit" ? TimestepMode::Implicit
-               : ts == "courant" ? TimestepMode::Courant
-                                 : TimestepMode::Diffusion;
-  c.integrator = p.choice("sph_integrator") == "simple" ? Integrator::Simple : Integrator::Kdk;
+  c.drift_formula = p.choice_as<DriftFormula>("sph_drift_formula");
+  c.timestep = p.choice_as<TimestepMode>("sph_timestep");
+  c.integrator = p.choice_as<Integrator>("sph_integrator");
   c.courant = p.real("sph_courant");
   c.eta = p.real("sph_eta");
   c.h_tolerance = p.real("sph_h_tolerance");
@@ -43,15 +39,14 @@ SphConfig SphConfig::from(const Params& p) {
   c.boundary_depth = p.real("sph_boundary_depth");
   c.max_steps = p.integer("sph_max_steps");
   c.relax_dynamical_times = p.real("sph_relax");
-  const std::string bf = p.choice("sph_boundary_field");
-  c.boundary_field = bf == "alpha"      ? SphConfig::BoundaryField::Alpha
-                     : bf == "envelope" ? SphConfig::BoundaryField::Envelope
-                                        : SphConfig::BoundaryField::Constant;
-  c.boundary_pair_spacing = p.choice("sph_boundary_spacing") == "edge_pair";
-  c.edge_ions_escape = p.choice("sph_edge_ions") == "escape";
-  c.boundary_linear = p.choice("sph_boundary_extrapolation") == "linear";
+  c.boundary_field = p.choice_as<SphConfig::BoundaryField>("sph_boundary_field");
+  c.boundary_pair_spacing =
+      p.choice_as<BoundarySpacing>("sph_boundary_spacing") == BoundarySpacing::EdgePair;
+  c.edge_ions_escape = p.choice_as<EdgeIons>("sph_edge_ions") == EdgeIons::Escape;
+  c.boundary_linear = p.choice_as<BoundaryExtrapolation>("sph_boundary_extrapolation") ==
+                      BoundaryExtrapolation::Linear;
   c.gradient_correction = p.boolean("sph_gradient_correction");
-  c.sqrt_density_placement = p.choice("sph_placement") == "sqrt_density";
+  c.sqrt_density_placement = p.choice_as<Placement>("sph_placement") == Placement::SqrtDensity;
   c.min_dt_ratio = p.real("sph_min_dt_ratio");
   c.threads = int(p.integer("sph_threads"));
   c.energy = p.boolean("energy_equation");

@@ -115,10 +115,8 @@ class SphSolver final : public Solver {
   // bit for bit without recomputing anything.
   SolverState snapshot() const override;
   void restore(const SolverState& state) override;
-  // Mid-run: gamma_ad, ion_c, ion_c_prime (the ionisation), sph_courant, gravity, the drift and
-  // viscosity switches; the rest (particle number, alpha0, ...) acts on restart.
-  std::vector<std::string> update_parameters(const Params& params,
-                                             const std::vector<std::string>& changed) override;
+  // Mid-run changes: the parameters whose mid-run column lists this solver.
+  void update_parameters(const Params& params, const std::vector<std::string>& names) override;
 
   // One step with the step size of the criteria (or dt_max if smaller); returns dt (code).
   double step(double dt_max_code);

@@ -285,11 +285,11 @@ TEST(GridSolver, DriftSwitchedOffMidRunFreezesTheFlux) {
   GridSolver g(c);
   g.advance_to(0.2);
   p.set("grid_drift", "false");
-  EXPECT_TRUE(g.update_parameters(p, {"grid_drift"}).empty());
+  g.update_parameters(p, {"grid_drift"});
   const double flux = g.flux();
   g.advance_to(0.5);
   EXPECT_NEAR(g.flux() / flux, 1.0, 1e-12);
-  EXPECT_EQ(g.update_parameters(p, {"grid_points"}), std::vector<std::string>{"grid_points"});
+  EXPECT_THROW(g.update_parameters(p, {"grid_points"}), std::logic_error);  // on restart only
 }
 
 TEST(GridSolver, FailsClearlyInsteadOfCrawling) {
