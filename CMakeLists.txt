@@ -17,7 +17,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 # adl_sph, adl_grid: the two dynamic solvers, each its own library.
 # adl_solver: all of them.
 file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/numerics/*.cpp
+     ${CMAKE_SOURCE_DIR}/solver/core/*.cpp ${CMAKE_SOURCE_DIR}/solver/numerics/*.cpp
      ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
      ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp
      # every module's section of the one parameter table

@@ -24,8 +24,5 @@ target_link_libraries(adlayer PRIVATE adl_session adl_pictures adl_cli adl_rende
                       PkgConfig::READLINE)
 # The binary sits at the top of the build tree so the README commands can call build/adlayer.
 set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# adlayer view (docs/window.md) when window/ is built (SDL2 found).
-if(TARGET adl_window)
-  target_link_libraries(adlayer PRIVATE adl_window)
-  target_compile_definitions(adlayer PRIVATE ADL_HAVE_SDL=1)
-endif()
+# adlayer view (docs/window.md)
+target_link_libraries(adlayer PRIVATE adl_window)

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "app/pictures/render_options.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl::app {
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "solver/fd/fd_solver.hpp"
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 
 namespace {
 using namespace adl;

@@ -11,7 +11,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Threads REQUIRED)
-file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/*.cpp ${ADL_ROOT}/solver/numerics/*.cpp
+file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/core/*.cpp ${ADL_ROOT}/solver/numerics/*.cpp
      ${ADL_ROOT}/solver/physics/*.cpp
      ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp ${ADL_ROOT}/solver/grid/*.cpp
      ${ADL_ROOT}/solver/sph/*.cpp)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/session/run.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl::window {
 

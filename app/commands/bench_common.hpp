@@ -16,10 +16,10 @@
 
 #include "app/cli.hpp"
 #include "app/session/run.hpp"
-#include "solver/norms.hpp"
-#include "solver/params.hpp"
+#include "solver/core/norms.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/layer.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::app::bench {
 

@@ -15,7 +15,7 @@
 #include "app/commands/bench_report.hpp"
 #include "app/commands/commands.hpp"
 #include "app/session/run.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace {
 using namespace adl;

@@ -11,7 +11,7 @@
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
 #include "solver/io/csv.hpp"
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 
 namespace {
 using namespace adl;

@@ -11,7 +11,7 @@
 #include "app/cli.hpp"
 #include "app/commands/bench_common.hpp"
 #include "app/commands/commands.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace {
 using namespace adl;

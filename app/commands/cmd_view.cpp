@@ -10,24 +10,14 @@
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
 
-#ifdef ADL_HAVE_SDL
 #include "render/frame.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "window/view.hpp"
-#endif
 
 namespace {
 using namespace adl;
 using namespace adl::app;
 
-#ifndef ADL_HAVE_SDL
-int run_view(const std::vector<std::string>&, const std::string&) {
-  std::fprintf(stderr,
-               "adlayer view: built without SDL2: install libsdl2-dev (scripts/setup.sh) and "
-               "rebuild\n");
-  return 2;
-}
-#else
 using window::ViewOptions;
 
 ViewOptions parse_view_options(const std::vector<std::string>& args) {
@@ -92,7 +82,6 @@ int run_view(const std::vector<std::string>& args, const std::string&) {
     return 1;
   }
 }
-#endif
 }  // namespace
 
 ADL_COMMAND("view",

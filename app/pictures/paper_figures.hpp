@@ -7,8 +7,8 @@
 
 #include "render/frame.hpp"
 #include "render/frame_data.hpp"
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::app {
 

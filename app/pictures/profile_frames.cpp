@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/physics/cloud.hpp"
 #include "solver/physics/layer.hpp"
 

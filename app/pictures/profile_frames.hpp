@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "render/frame_data.hpp"
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::app {
 

@@ -9,7 +9,7 @@
 
 #include "app/cli.hpp"
 #include "solver/io/csv.hpp"
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 
 namespace adl::app {
 

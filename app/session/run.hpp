@@ -9,8 +9,8 @@
 
 #include "app/session/progress.hpp"
 #include "solver/io/snapshot_h5.hpp"
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::app {
 

@@ -14,8 +14,8 @@
 // vanishes there and the flux is conserved.
 #include <vector>
 
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl {
 

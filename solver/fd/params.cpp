@@ -1,5 +1,5 @@
 // Parameters of the fd solver: this module's section of the one parameter table.
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl {
 

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "solver/numerics/banded_lu.hpp"
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl {
 

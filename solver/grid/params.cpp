@@ -1,6 +1,6 @@
 // Parameters of the grid solver: this module's section of the one parameter table.
 #include "solver/grid/grid_solver.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl {
 

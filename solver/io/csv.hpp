@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/solver.hpp"
-#include "solver/units.hpp"
+#include "solver/core/solver.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::io {
 

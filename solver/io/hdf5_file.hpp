@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl::io {
 

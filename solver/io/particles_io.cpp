@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "solver/io/hdf5_file.hpp"
-#include "solver/sph/sph_solver.hpp"
+#include "solver/sph/particle_table.hpp"
 
 namespace adl::io {
 

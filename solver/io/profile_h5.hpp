@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "solver/io/csv.hpp"
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::io {
 

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "solver/params.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/solver.hpp"
 
 namespace adl::io {
 

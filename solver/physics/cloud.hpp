@@ -2,7 +2,7 @@
 // The cloud: the layer out to the cloud edge, sph_cloud_edge z_inf (paper: 4.5 z_inf, the
 // extent of its Fig. 1), with the out-of-cloud medium beyond. One statement of where the
 // edge is, for the solvers' in-cloud diagnostics and the frames' shading.
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/layer.hpp"
 
 namespace adl::layer {

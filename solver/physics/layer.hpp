@@ -3,7 +3,7 @@
 // (Shu 1983; paper eqs. 15-21, eps' misprint corrected as in physics.md).
 #include <cmath>
 
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::layer {
 

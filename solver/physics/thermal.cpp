@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/params.hpp"
-#include "solver/units.hpp"
+#include "solver/core/params.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::thermal {
 namespace {

@@ -2,7 +2,7 @@
 // (physics.md): this module's section of the one parameter table.
 #include <cstdio>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/thermal.hpp"
 
 namespace adl {

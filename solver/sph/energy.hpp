@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "solver/sph/forces.hpp"
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::thermal {
 struct ThermalConfig;

@@ -5,7 +5,7 @@
 
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbours.hpp"
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::sph {
 

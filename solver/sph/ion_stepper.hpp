@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "solver/numerics/rkl2.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/solver.hpp"
 #include "solver/sph/implicit_drift.hpp"
 #include "solver/sph/sph_solver.hpp"
 

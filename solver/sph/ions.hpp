@@ -7,14 +7,13 @@
 #include <vector>
 
 #include "solver/numerics/interpolation.hpp"
+#include "solver/physics/layer.hpp"
 #include "solver/sph/forces.hpp"
 
 namespace adl::sph {
 
-// Eq. (2): rho_i = C (rho^{1/2} + C' rho^{-2}) (code units).
-inline double ion_density(double rho, double C, double C_prime) {
-  return C * (std::sqrt(rho) + C_prime / (rho * rho));
-}
+// Eq. (2), the ion density law (stated once, in physics/layer.hpp; code units here).
+using layer::ion_density;
 
 // Frozen-in field. Each ion carries a fixed flux Phi_a, and B_a = Phi_a n_a with the ion
 // number density n_a = sum_b W(z_a - z_b, h_a), h_a = eta / n_a. This is the induction

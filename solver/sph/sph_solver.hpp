@@ -17,17 +17,18 @@
 #include <string>
 #include <vector>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/thermal.hpp"
 #include "solver/sph/implicit_drift.hpp"
-#include "solver/solver.hpp"
+#include "solver/core/solver.hpp"
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
+#include "solver/sph/particle_table.hpp"
 #include "solver/sph/particles.hpp"
 #include "solver/sph/stability.hpp"
 #include "solver/sph/thermodynamics.hpp"
 #include "solver/sph/timestep.hpp"
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl::sph {
 
@@ -65,17 +66,6 @@ struct SphConfig {
   CodeUnits code{};
   TildeUnits tilde{};
   static SphConfig from(const Params& p);
-};
-
-// One species' particles in tilde units, for output and drawing.
-struct ParticleTable {
-  std::vector<double> z, rho, B, vd, v, mass, h;  // z~, rho~ (neutral), B~, v_d~, v~, sigma~, z~
-  std::vector<double> rho_i;                      // ion density, kg/m^3
-  std::vector<int> flag;                          // 0 cloud, 1 boundary, 2 bared
-  std::vector<long> id;
-  // energy equation on: per-particle thermal fields (T_K, u, rates by term in W/m^3, Field's
-  // criterion), as the profile's extra columns
-  std::vector<std::pair<std::string, std::vector<double>>> extra;
 };
 
 // Energies of the layer per unit area (code units, [m][l]^-2 [v]^2): the budget of the energy

@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "solver/solver.hpp"
+#include "solver/core/solver.hpp"
 #include "solver/sph/particles.hpp"
 
 namespace adl::sph {

@@ -11,7 +11,7 @@
 #include "solver/fd/fd_solver.hpp"
 #include "solver/fd/fd_thermal.hpp"
 #include "solver/grid/grid_solver.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/sph/sph_solver.hpp"
 
 using namespace adl;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "tests/run_binary.hpp"
 
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "solver/io/csv.hpp"
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/layer.hpp"
 #include "tests/run_binary.hpp"
 

@@ -8,8 +8,8 @@
 
 #include "solver/fd/fd_solver.hpp"
 #include "solver/grid/grid_solver.hpp"
-#include "solver/norms.hpp"
-#include "solver/params.hpp"
+#include "solver/core/norms.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/layer.hpp"
 
 using namespace adl;

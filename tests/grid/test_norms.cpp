@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 
 using namespace adl;
 

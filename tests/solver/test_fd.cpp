@@ -7,7 +7,7 @@
 
 #include "solver/fd/fd_solver.hpp"
 #include "solver/numerics/tridiagonal.hpp"
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/physics/layer.hpp"
 
 using namespace adl;

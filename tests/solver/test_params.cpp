@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 using namespace adl;
 

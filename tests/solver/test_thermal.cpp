@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 #include "solver/physics/thermal.hpp"
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 using namespace adl;
 using namespace adl::thermal;

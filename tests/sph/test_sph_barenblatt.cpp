@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/sph/integrator.hpp"
 #include "solver/sph/ions.hpp"
 #include "tests/sph/barenblatt.hpp"

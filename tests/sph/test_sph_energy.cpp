@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/physics/thermal.hpp"
 #include "solver/sph/density.hpp"
 #include "solver/sph/energy.hpp"
 #include "solver/sph/forces.hpp"
 #include "solver/sph/integrator.hpp"
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 using namespace adl::sph;
 

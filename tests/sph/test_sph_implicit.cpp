@@ -11,7 +11,7 @@
 #include <random>
 #include <utility>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/sph/implicit_drift.hpp"
 #include "solver/sph/ions.hpp"
 #include "tests/sph/barenblatt.hpp"

@@ -14,7 +14,7 @@
 
 #include "solver/fd/fd_solver.hpp"
 #include "solver/grid/grid_solver.hpp"
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/sph/sph_solver.hpp"
 #include "solver/sph/threads.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 #include "solver/sph/density.hpp"
 #include "solver/sph/forces.hpp"
 #include "solver/sph/integrator.hpp"

@@ -1,8 +1,8 @@
-#include "solver/solver.hpp"
+#include "solver/core/solver.hpp"
 
 #include <stdexcept>
 
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 namespace adl {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 namespace adl {
 
@@ -71,7 +71,7 @@ class ParamError : public std::runtime_error {
 
 const std::vector<ParamSpec>& param_table();
 // Sections of the table, one per module (solver/<module>/params.cpp; the layer's in
-// solver/params.cpp, the energy equation's in solver/physics/thermal_params.cpp).
+// solver/core/params.cpp, the energy equation's in solver/physics/thermal_params.cpp).
 std::vector<ParamSpec> fd_param_specs();
 std::vector<ParamSpec> sph_param_specs();
 std::vector<ParamSpec> grid_param_specs();

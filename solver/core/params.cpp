@@ -1,4 +1,4 @@
-#include "solver/params.hpp"
+#include "solver/core/params.hpp"
 
 #include <algorithm>
 #include <cctype>

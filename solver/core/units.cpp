@@ -1,4 +1,4 @@
-#include "solver/units.hpp"
+#include "solver/core/units.hpp"
 
 #include "solver/physics/layer.hpp"
 

@@ -1,4 +1,4 @@
-#include "solver/norms.hpp"
+#include "solver/core/norms.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 // The one interface of adlayer's solvers (quasi-static finite differences,
 // dynamic grid, two-fluid SPH). Profiles are plain arrays in tilde units
-// (paper eq. 15); conversion to SI lives in solver/units.hpp.
+// (paper eq. 15); conversion to SI lives in solver/core/units.hpp.
 #include <functional>
 #include <string>
 #include <utility>
