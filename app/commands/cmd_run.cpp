@@ -1,16 +1,20 @@
 // adlayer run SCENE.lua: a scene run headlessly. adlayer console [SCENE.lua]: the
-// interactive Lua console (readline: history, completion of functions and parameters).
+// interactive Lua console (readline: history kept between sessions, completion of functions
+// and parameters, continuation lines, Ctrl-C interrupts a run).
 #include <readline/history.h>
 #include <readline/readline.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
+#include "app/session/interrupt.hpp"
 #include "app/session/lua_session.hpp"
 
 namespace {
@@ -24,6 +28,22 @@ struct SceneOptions {
   bool quiet = false;
   std::vector<std::string> sets;
 };
+
+// A scene by its path, or by its name in the scenes/ folder (of the working folder, or the
+// shipped one next to the program's build folder), with or without ".lua".
+std::string find_scene(const std::string& name) {
+  namespace fs = std::filesystem;
+  if (fs::exists(name)) return name;
+  std::vector<fs::path> folders{"scenes"};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) folders.push_back(exe.parent_path().parent_path() / "scenes");
+  for (const fs::path& folder : folders)
+    for (const std::string& file : {name, name + ".lua"})
+      if (fs::path(file).is_relative() && fs::exists(folder / file)) return (folder / file).string();
+  throw UsageError("scene file '" + name + "' does not exist (here or in scenes/; `ls scenes` lists "
+                   "the shipped ones)");
+}
 
 SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scene_required) {
   SceneOptions o;
@@ -39,8 +59,7 @@ SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scen
     else throw UsageError("only one scene file may be given, got '" + o.scene + "' and '" + a + "'");
   }
   if (scene_required && o.scene.empty()) throw UsageError("a scene file SCENE.lua is required");
-  if (!o.scene.empty() && !std::filesystem::exists(o.scene))
-    throw UsageError("scene file '" + o.scene + "' does not exist (scenes are in scenes/)");
+  if (!o.scene.empty()) o.scene = find_scene(o.scene);
   return o;
 }
 
@@ -72,31 +91,87 @@ char** complete(const char* text, int, int) {
   return rl_completion_matches(text, completion_generator);
 }
 
-// Reads lines until EOF or quit(); errors are printed and the console goes on.
+volatile std::sig_atomic_t g_at_prompt = 0, g_line_cancelled = 0;
+
+// Ctrl-C: at the prompt it drops the line and an unfinished chunk (as a shell does); during a
+// running chunk it interrupts it between two steps, the state kept (interrupt.hpp).
+void on_sigint(int) {
+  if (!g_at_prompt) {
+    request_interrupt();
+    return;
+  }
+  g_line_cancelled = 1;
+  rl_replace_line("", 0);
+  rl_crlf();
+  rl_set_prompt("adlayer> ");
+  rl_on_new_line();
+  rl_redisplay();
+}
+
+// The console's history, kept between sessions: $ADLAYER_HISTORY or ~/.adlayer_history.
+std::string history_file() {
+  if (const char* f = std::getenv("ADLAYER_HISTORY")) return f;
+  if (const char* home = std::getenv("HOME")) return std::string(home) + "/.adlayer_history";
+  return "";
+}
+
+// One line of input: readline on a terminal (prompt, history, completion), else stdin.
+bool read_line(bool tty, const char* prompt, std::string& line) {
+  if (!tty) return bool(std::getline(std::cin, line));
+  g_at_prompt = 1;
+  char* raw = readline(prompt);
+  g_at_prompt = 0;
+  if (!raw) return false;
+  line = raw;
+  std::free(raw);
+  return true;
+}
+
+// Reads chunks until EOF or quit(); an incomplete chunk (an open `for ... do`) continues on
+// the next line; errors are printed and the console goes on.
 void console_loop(LuaSession& lua) {
   const bool tty = isatty(STDIN_FILENO);
   g_session = &lua;
   rl_attempted_completion_function = complete;
   rl_basic_word_break_characters = const_cast<char*>(" \t\n\"'(),=");
-  if (tty) std::printf("adlayer console: Lua 5.4; help() lists the functions, Ctrl-D quits\n");
-  std::string line;
-  while (true) {
-    if (tty) {
-      char* raw = readline("adlayer> ");
-      if (!raw) break;
-      line = raw;
-      std::free(raw);
-      if (!line.empty()) add_history(line.c_str());
-    } else if (!std::getline(std::cin, line)) {
-      break;
+  rl_catch_signals = 0;
+  const std::string history = tty ? history_file() : "";
+  if (!history.empty() && read_history(history.c_str()) != 0) write_history(history.c_str());
+  struct sigaction action {}, previous {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  lua.set_interruptible();
+  if (tty)
+    std::printf("adlayer console: Lua 5.4; help() lists the functions, Ctrl-C interrupts a run, "
+                "Ctrl-D quits\n");
+  std::string line, chunk;
+  while (read_line(tty, chunk.empty() ? "adlayer> " : ">> ", line)) {
+    if (g_line_cancelled) chunk.clear(), g_line_cancelled = 0;
+    if (chunk.empty() && (line == "quit" || line == "exit" || line == "quit()")) break;
+    chunk += (chunk.empty() ? "" : "\n") + line;
+    if (chunk.find_first_not_of(" \t\n") == std::string::npos) {
+      chunk.clear();
+      continue;
     }
-    if (line == "quit" || line == "exit" || line == "quit()") break;
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (lua.incomplete(chunk)) continue;
+    if (tty) {
+      add_history(chunk.c_str());
+      if (!history.empty()) append_history(1, history.c_str());
+    }
+    clear_interrupt();
     std::string error;
-    if (!lua.run_string(line, "=console", &error, true))  // first line: the message, no traceback
-      std::printf("error: %s\n", error.substr(0, error.find('\n')).c_str());
+    if (!lua.run_string(chunk, "=console", &error, true)) {  // the message, no traceback
+      const std::string first = error.substr(0, error.find('\n'));
+      const size_t at = first.find("interrupted");
+      if (at != std::string::npos) std::printf("%s\n", first.substr(at).c_str());
+      else std::printf("error: %s\n", first.c_str());
+    }
+    chunk.clear();
     std::fflush(stdout);
   }
+  if (!history.empty()) history_truncate_file(history.c_str(), 1000);
+  sigaction(SIGINT, &previous, nullptr);
   g_session = nullptr;
 }
 

@@ -38,6 +38,12 @@ class LuaSession {
   bool run_string(const std::string& code, const std::string& chunk_name, std::string* error,
                   bool print_results = false);
 
+  // The console: is `code` an incomplete chunk (an unfinished `for ... do`), to be continued
+  // on the next line? As the lua REPL: not an expression, and its syntax error is at <eof>.
+  bool incomplete(const std::string& code) const;
+  // The console: a running chunk stops with "interrupted" on Ctrl-C (interrupt.hpp).
+  void set_interruptible();
+
   bool console_requested() const { return console_requested_; }
   void clear_console_request() { console_requested_ = false; }
   // Names that complete `prefix`: API functions and parameter names.

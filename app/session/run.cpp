@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/session/interrupt.hpp"
 #include "solver/fd/fd_solver.hpp"
 #include "solver/fd/fd_thermal.hpp"
 #include "solver/grid/grid_solver.hpp"
@@ -111,10 +112,15 @@ void Run::advance_to(double t) {
   }
   apply_pending();
   ProgressBar bar(quiet);
-  if (bar.enabled()) {
-    bar.start(s.time(), t, s.name());
-    s.set_progress_hook([&bar](double now) { bar.update(now); });
-  }
+  if (bar.enabled()) bar.start(s.time(), t, s.name());
+  s.set_progress_hook([&bar](double now) {  // after every step
+    bar.update(now);
+    if (!interrupt_requested()) return;
+    clear_interrupt();
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "interrupted at t~ = %.6g (the state is kept)", now);
+    throw Interrupted(buf);
+  });
   struct Unhook {
     Solver& s;
     ~Unhook() { s.set_progress_hook(nullptr); }
