@@ -11,8 +11,9 @@ std::vector<ParamSpec> sph_param_specs() {
   using BoundaryField = SphConfig::BoundaryField;
   return {
       // --- two-fluid SPH (paper section 3) ------------------------------------------
-      {"sph_particles", "1", K::Integer, 1000, 24, 200000,
-       "total particle number N: N/2 neutrals and N/2 ions, boundary particles included", "sph"},
+      {"sph_particles", "1", K::Integer, 1000, 64, 200000,
+       "total particle number N: N/2 neutrals and N/2 ions, boundary particles included (below "
+       "64 the boundary regions leave too few cloud particles for the layer)", "sph"},
       ParamSpec{"sph_gravity", "1", K::Boolean, 1, 0, 1,
                 "self-gravity of the layer, eq. (25), on the neutrals (off: pressure, drag and drift only)",
                 "sph"}
