@@ -4,3 +4,4 @@
 -- eq. 24); the energy equation stays off.
 set("sph_particles", 1000)
 print("wrote " .. paper_figure(3, "fig3.png"))
+solver("sph")  -- the run of the figure from t = 0, ready to evolve in the console or the window

@@ -245,6 +245,13 @@ struct LuaSession::Access {
       return 0;
     });
   }
+  static int cancel_all(lua_State* L) {
+    return guarded(L, [&] {
+      self(L).run().cancel_all();
+      self(L).movie_callback_ = -1;
+      return 0;
+    });
+  }
   static int profile(lua_State* L) {
     return guarded(L, [&] {
       const Profile p = self(L).run().solver().profile();
@@ -376,8 +383,13 @@ struct LuaSession::Access {
       const std::string path = s.output_path(string_arg(L, 1, "movie_start", "file name"));
       const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : 10;
       const std::string layout = lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : "profiles";
+      const bool timed = !lua_isnoneornil(L, 4);
+      const double frame_dt = timed ? time_arg(L, 4, "movie_start") : 0.0;
+      if (timed && !(frame_dt > 0.0)) throw ScriptError("movie_start: the frame interval must be > 0");
       s.pictures_.movie_start(path, fps, layout);
       s.run().note("movie " + path + " started");
+      if (timed)  // a frame every frame_dt of t~, until movie_stop()
+        s.movie_callback_ = s.run().every(frame_dt, [&s] { s.pictures_.movie_frame(s.run()); });
       return 0;
     });
   }
@@ -400,7 +412,10 @@ struct LuaSession::Access {
   }
   static int movie_stop(lua_State* L) {
     return guarded(L, [&] {
-      lua_pushinteger(L, self(L).pictures_.movie_stop());
+      LuaSession& s = self(L);
+      if (s.movie_callback_ >= 0) s.run().cancel(s.movie_callback_);
+      s.movie_callback_ = -1;
+      lua_pushinteger(L, s.pictures_.movie_stop());
       return 1;
     });
   }
@@ -464,6 +479,7 @@ const std::vector<ApiFunction>& api_functions() {
       {"every", "every(interval, fn)",
        "call fn() every interval of t~ while advancing; returns an id", A::every},
       {"cancel", "cancel(id)", "remove a callback registered by every()", A::cancel},
+      {"cancel_all", "cancel_all()", "remove every callback (solver() does so too)", A::cancel_all},
       {"profile", "profile()",
        "table {t, z, sigma, rho, B, vd, v} of the main solver, tilde units", A::profile},
       {"diagnostics", "diagnostics()",
@@ -483,8 +499,9 @@ const std::vector<ApiFunction>& api_functions() {
        "pixel size of frames and movies (default 1280x720)", A::frame_size},
       {"frame_units", "frame_units('tilde' | 'physical')",
        "axes in tilde units or AU, kg/m^3, nT, km/s", A::frame_units},
-      {"movie_start", "movie_start(path [, fps [, layout]])",
-       "start a movie (ffmpeg); add frames with movie_frame()", A::movie_start},
+      {"movie_start", "movie_start(path [, fps [, layout [, frame_dt]]])",
+       "start a movie (ffmpeg); with frame_dt a frame every frame_dt of t~ until movie_stop(), "
+       "else add frames with movie_frame()", A::movie_start},
       {"movie_frame", "movie_frame()", "add the current state to the movie", A::movie_frame},
       {"paper_figure", "paper_figure(n, path)",
        "the paper's Fig. n (1, 2 or 3) from the current parameters", A::paper_figure},

@@ -68,7 +68,8 @@ void Run::use_solver(const std::string& name) {
   remember_start();
   for (auto& r : references_) r = make_solver(r->name(), params_);
   pending_.clear();
-  for (auto& c : callbacks_) c.next = c.interval;
+  if (!callbacks_.empty()) log_.push_back({time(), "the previous solver's callbacks cancelled"});
+  callbacks_.clear();
   log_.push_back({0.0, "solver " + name + " started"});
 }
 
@@ -165,6 +166,8 @@ void Run::cancel(int id) {
                                   [&](const Callback& c) { return c.id == id; }),
                    callbacks_.end());
 }
+
+void Run::cancel_all() { callbacks_.clear(); }
 
 void Run::check_finite() {
   const Profile p = solver_->profile();

@@ -45,8 +45,10 @@ class Run {
   const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
   void advance_to(double t_tilde);
   // Calls fn every `interval` of t~ during advance_to (first call at the next multiple).
+  // A new solver (use_solver) starts without the callbacks of the previous one.
   int every(double interval, std::function<void()> fn);
   void cancel(int id);
+  void cancel_all();
 
   void note(const std::string& text);  // a log line with the current time
   const std::vector<io::LogEntry>& log() const { return log_; }

@@ -110,3 +110,23 @@ TEST(Console, CtrlCInterruptsARunningAdvanceAndKeepsTheState) {
   EXPECT_NE(saved.str().find("advance_to(1000)"), std::string::npos) << saved.str();
   EXPECT_NE(saved.str().find("print(\"fresh\")"), std::string::npos) << saved.str();
 }
+
+// Every shipped scene ends in a state from which the console goes on: advance(0.5) after it
+// runs without error (the teaching scene's movie callback ends with its movie).
+class SceneThenConsole : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SceneThenConsole, AdvancesHalfAUnitAfterTheScene) {
+  const auto dir = unique_temp_dir("scene_console_" + GetParam());
+  std::filesystem::create_directories(dir);
+  const std::string scene = std::string(ADL_SOURCE_DIR) + "/scenes/" + GetParam() + ".lua";
+  const auto r = run_adlayer("console " + scene + " --out " + dir.string() +
+                                 " --set sph_particles=200 --set fd_points=400",
+                             "t0 = time()\nadvance(0.5)\nprint(string.format('advanced %.3f', time() - t0))\n");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("advanced 0.500"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneThenConsole,
+                         ::testing::Values("fig1", "fig2", "fig3", "hard_cases", "ion_escape",
+                                           "teaching", "thermal"));
