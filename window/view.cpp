@@ -131,7 +131,7 @@ class View {
     shown_state_.clear();
     logged_ = 0;
     held_ = false;
-    run_->every(o_.step, [this] { on_step(); });
+    run_->every(o_.step, [this] { on_step(); }, app::Run::Owner::Host);
     reanchor();
     in_scene_ = true;
     std::string error;

@@ -64,12 +64,15 @@ void Run::use_solver(const std::string& name) {
     return;
   }
   restarted_ = false;
+  const double t_before = time();
   solver_ = make_solver(name, params_);
   remember_start();
   for (auto& r : references_) r = make_solver(r->name(), params_);
   pending_.clear();
-  if (!callbacks_.empty()) log_.push_back({time(), "the previous solver's callbacks cancelled"});
-  callbacks_.clear();
+  const size_t before = callbacks_.size();
+  cancel_all();
+  if (callbacks_.size() < before) log_.push_back({t_before, "the previous solver's callbacks cancelled"});
+  for (auto& c : callbacks_) c.next = c.interval;
   log_.push_back({0.0, "solver " + name + " started"});
 }
 
@@ -151,13 +154,13 @@ void Run::advance_to(double t) {
   }
 }
 
-int Run::every(double interval, std::function<void()> fn) {
+int Run::every(double interval, std::function<void()> fn, Owner owner) {
   if (!(interval > 0.0) || !std::isfinite(interval))
     throw std::runtime_error("every: the interval must be a positive time, got " +
                              std::to_string(interval));
   const double now = time();
   const double next = (std::floor(now / interval + 1e-9) + 1.0) * interval;
-  callbacks_.push_back({next_id_, interval, next, std::move(fn)});
+  callbacks_.push_back({next_id_, interval, next, std::move(fn), owner});
   return next_id_++;
 }
 
@@ -167,7 +170,11 @@ void Run::cancel(int id) {
                    callbacks_.end());
 }
 
-void Run::cancel_all() { callbacks_.clear(); }
+void Run::cancel_all() {
+  callbacks_.erase(std::remove_if(callbacks_.begin(), callbacks_.end(),
+                                  [](const Callback& c) { return c.owner == Owner::Scene; }),
+                   callbacks_.end());
+}
 
 void Run::check_finite() {
   const Profile p = solver_->profile();

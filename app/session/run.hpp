@@ -45,10 +45,12 @@ class Run {
   const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
   void advance_to(double t_tilde);
   // Calls fn every `interval` of t~ during advance_to (first call at the next multiple).
-  // A new solver (use_solver) starts without the callbacks of the previous one.
-  int every(double interval, std::function<void()> fn);
+  // A scene's callbacks (every(), a timed movie) end with the solver they were made for: a
+  // new solver (use_solver) and cancel_all() remove them; the host's (the window's) stay.
+  enum class Owner { Scene, Host };
+  int every(double interval, std::function<void()> fn, Owner owner = Owner::Scene);
   void cancel(int id);
-  void cancel_all();
+  void cancel_all();  // the scene's callbacks
 
   void note(const std::string& text);  // a log line with the current time
   const std::vector<io::LogEntry>& log() const { return log_; }
@@ -70,6 +72,7 @@ class Run {
     int id;
     double interval, next;
     std::function<void()> fn;
+    Owner owner;
   };
   Params params_;
   std::string scene_;
