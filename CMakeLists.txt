@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# ASan + UBSan (scripts/sanitize.sh builds it in build-asan/ and runs the suite with
+# scripts/sanitizers.supp for the leaks inside libOSMesa/llvmpipe and libdbus; docs/testing.md)
+option(ADL_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer (-O1 -g)" OFF)
+if(ADL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 

@@ -14,7 +14,7 @@
 
 namespace adl::app {
 
-double parse_time(const std::string& spec, const TildeUnits& u) {
+double parse_time(const std::string& spec, const TildeUnits& u, const std::string& what) {
   std::string s = spec;
   double scale = 1.0;  // t~ by default
   if (s.size() > 2 && s.compare(s.size() - 2, 2, "yr") == 0) {
@@ -24,8 +24,9 @@ double parse_time(const std::string& spec, const TildeUnits& u) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v) || v < 0)
-    throw UsageError("--times: '" + spec +
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v) || v < 0 ||
+      !std::isfinite(v * scale))
+    throw UsageError(what + ": '" + spec +
                      "' is not a time; allowed are numbers >= 0 in t~ or with a 'yr' suffix "
                      "(e.g. 0,3,5 or 5.65e4yr)");
   return v * scale;

@@ -36,7 +36,9 @@ struct RunOptions {
 // as "--name", "value" pairs; anything else is an error.
 RunOptions parse_run_options(const std::vector<std::string>& args,
                              const std::vector<std::string>& own = {});
-double parse_time(const std::string& spec, const TildeUnits& u);
+// "5" (t~) or "5.65e4yr" -> t~; NaN, infinite, negative or out-of-range values throw
+// UsageError "<what>: '<spec>' is not a time; allowed are ...".
+double parse_time(const std::string& spec, const TildeUnits& u, const std::string& what = "--times");
 // The value after the option args[i] (i is advanced to it); throws UsageError "<option> needs
 // a value" at the end of the arguments. Every command's option loop uses it.
 std::string option_value(const std::vector<std::string>& args, size_t& i);

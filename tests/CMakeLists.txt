@@ -12,9 +12,14 @@ function(adl_add_tests dir libs)
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       ADL_BINARY="${CMAKE_BINARY_DIR}/adlayer" ADL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    # Tests may run the adlayer binary (ADL_BINARY): build it first.
-    add_dependencies(${name} adlayer)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # Tests that run the adlayer binary (tests/run_binary.hpp) build it first; the others
+    # build without it (a subset such as the sanitizer check of .ci/run builds only its own).
+    file(READ ${src} content)
+    if(content MATCHES "run_binary\\.hpp\"")
+      add_dependencies(${name} adlayer)
+    endif()
+    # labels: the folder and the executable (ctest -L '^(solver|test_sph_kernel)$')
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${dir};${name}")
   endforeach()
 endfunction()
 

@@ -87,7 +87,11 @@ Options parse(const std::vector<std::string>& args) {
     } else if (a == "--max-wall") {
       o.max_wall = parse_real(a, value(), 0);
     } else if (a == "--set") {
-      o.params.assign(value());
+      try {
+        o.params.assign(value());
+      } catch (const ParamError& e) {  // a usage error: exit 2 like the run commands
+        throw app::UsageError(std::string("--set: ") + e.what());
+      }
     } else if (a == "--out") {
       o.out_dir = value();
     } else if (a == "--markdown") {

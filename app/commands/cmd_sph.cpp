@@ -78,6 +78,7 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
               "steps\n", o.params.integer("sph_particles"),
               o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
               o.params.choice("sph_integrator").c_str(), solver.relax_steps());
+  solver.check_reachable(o.times().back());  // beyond sph_max_steps: refused before a step
   // Frames: per output time, or every --frame-every steps (from the per-step hook), with the
   // quasi-static fd solution at the same time as the reference line.
   app::PictureOutput pictures(o.render, "sph");

@@ -43,13 +43,18 @@ int run_stability(const std::vector<std::string>& args, const std::string& comma
     else if (a == "--C") c_factor = parse_reals(a, value(), 0);
     else if (a == "--t") t_spec = value();
     else if (a == "--max-wall") max_wall = parse_real(a, value(), 0);
-    else if (a == "--set") base.assign(value());
-    else throw app::UsageError("unknown option '" + a + "'");
+    else if (a == "--set") {
+      try {
+        base.assign(value());
+      } catch (const ParamError& e) {  // a usage error: exit 2 like the run commands
+        throw app::UsageError(std::string("--set: ") + e.what());
+      }
+    } else throw app::UsageError("unknown option '" + a + "'");
   }
   if (ns.empty()) ns = quick ? std::vector<long>{250} : std::vector<long>{250, 16000};
   if (t_spec.empty()) t_spec = quick ? "0.2" : "1";
   if (max_wall < 0) max_wall = quick ? 30 : 120;
-  const double t = app::parse_time(t_spec, base.tilde_units());
+  const double t = app::parse_time(t_spec, base.tilde_units(), "--t");
   if (!(t > 0)) throw app::UsageError("--t: give a time > 0");
   // "paper" values: those of the parameters (the table's defaults unless --set changes them)
   const double eps_paper = base.real("ion_c_prime"), c_paper = base.real("ion_c");
@@ -140,6 +145,11 @@ int run_stability(const std::vector<std::string>& args, const std::string& comma
   if (!markdown.empty()) {
     write_text(markdown, text);
     std::printf("stability: wrote %s\n", markdown.c_str());
+  }
+  if (run > 0 && refused == run) {  // nothing was run: a failed command, not a table
+    std::fprintf(stderr, "adlayer stability: every run (%d of %d) was refused up front; nothing "
+                         "was run (see the outcomes above)\n", refused, run);
+    return 1;
   }
   return 0;
 }

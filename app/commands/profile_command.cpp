@@ -23,6 +23,7 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
   const TildeUnits u = o.params.tilde_units();
   const std::unique_ptr<Solver> solver = make_solver(c.solver, o.params);
   if (c.banner) std::printf("%s: %s\n", c.solver.c_str(), c.banner(o.params).c_str());
+  solver->check_reachable(o.times().back());  // beyond the step budget: refused before a step
   const Profile initial = solver->profile();
   const Diagnostics first = solver->diagnostics();
   PictureOutput pictures(o.render, c.solver);

@@ -1,6 +1,7 @@
 #include "app/pictures/picture_output.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace adl::app {
 
@@ -18,6 +19,7 @@ PictureOutput::PictureOutput(const RenderOptions& options, std::string command)
                                                      render::MovieOptions{options_.fps});
     } catch (const render::OutputError& e) {
       std::fprintf(stderr, "adlayer %s: %s; going on without the movie\n", command_.c_str(), e.what());
+      movie_error_ = e.what();
     }
   }
 }
@@ -31,6 +33,7 @@ void PictureOutput::add(const render::FrameData& frame) {
       movie_->add(image);
     } catch (const render::OutputError& e) {
       std::fprintf(stderr, "adlayer %s: %s; going on without the movie\n", command_.c_str(), e.what());
+      movie_error_ = e.what();
       movie_.reset();
     }
   }
@@ -53,10 +56,12 @@ void PictureOutput::finish() {
       movie_->finish();
       std::printf("%s: wrote a %d-frame movie to %s\n", name, movie_->frames(), movie_->path().c_str());
     } catch (const render::OutputError& e) {
-      std::fprintf(stderr, "adlayer %s: %s\n", name, e.what());
+      movie_error_ = e.what();
     }
     movie_.reset();
   }
+  if (!movie_error_.empty())
+    throw std::runtime_error("--movie: " + options_.movie_path + " was not written: " + movie_error_);
 }
 
 }  // namespace adl::app

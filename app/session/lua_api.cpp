@@ -3,6 +3,7 @@
 #include <lua.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -30,17 +31,28 @@ struct LuaSession::Access {
                         ") must be a string");
     return lua_tostring(L, i);
   }
-  static double time_arg(lua_State* L, int i, const char* fn) {
-    if (lua_type(L, i) == LUA_TNUMBER) return lua_tonumber(L, i);
+  // A time argument: a t~ number or a string with 'yr'; NaN, infinite and negative times
+  // are refused naming the function and the argument (docs/scripting.md, "Time arguments").
+  static double time_arg(lua_State* L, int i, const char* fn, const char* arg) {
+    const std::string what = std::string(fn) + ": " + arg;
+    if (lua_type(L, i) == LUA_TNUMBER) {
+      const double t = lua_tonumber(L, i);
+      try {
+        Run::check_time_value(what, t);
+      } catch (const std::exception& e) {
+        throw ScriptError(e.what());
+      }
+      return t;
+    }
     if (lua_type(L, i) == LUA_TSTRING) {
       try {
-        return parse_time(lua_tostring(L, i), self(L).run().clock_units());
+        return parse_time(lua_tostring(L, i), self(L).run().clock_units(), what);
       } catch (const std::exception& e) {
-        throw ScriptError(std::string(fn) + ": " + e.what());
+        throw ScriptError(e.what());
       }
     }
-    throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) +
-                      " must be a time (t~ number or a string such as '5.65e4yr')");
+    throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) + " (" + arg +
+                      ") must be a time (t~ number or a string such as '5.65e4yr')");
   }
   static void check_time(lua_State* L, double t) {
     if (t > self(L).t_max_)
@@ -182,8 +194,7 @@ struct LuaSession::Access {
   static int advance(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double dt = time_arg(L, 1, "advance");
-      if (dt < 0) throw ScriptError("advance: dt must be >= 0");
+      const double dt = time_arg(L, 1, "advance", "dt");
       check_time(L, r.time() + dt);
       r.advance_to(r.time() + dt);
       return 0;
@@ -192,7 +203,7 @@ struct LuaSession::Access {
   static int advance_to(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double t = time_arg(L, 1, "advance_to");
+      const double t = time_arg(L, 1, "advance_to", "t");
       check_time(L, t);
       r.advance_to(t);
       return 0;
@@ -202,9 +213,9 @@ struct LuaSession::Access {
     return guarded(L, [&] {
       Run& r = self(L).run();
       if (lua_type(L, 1) != LUA_TFUNCTION) throw ScriptError("advance_until: argument 1 must be a function");
-      const double t_max = time_arg(L, 2, "advance_until");
-      const double check = time_arg(L, 3, "advance_until");
-      if (!(check > 0)) throw ScriptError("advance_until: check_every must be > 0");
+      const double t_max = time_arg(L, 2, "advance_until", "t_max");
+      const double check = time_arg(L, 3, "advance_until", "check_every");
+      r.check_interval("advance_until: check_every", check, t_max);
       check_time(L, t_max);
       lua_pushvalue(L, 1);
       const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
@@ -229,7 +240,7 @@ struct LuaSession::Access {
   static int every(lua_State* L) {
     return guarded(L, [&] {
       Run& r = self(L).run();
-      const double interval = time_arg(L, 1, "every");
+      const double interval = time_arg(L, 1, "every", "interval");
       if (lua_type(L, 2) != LUA_TFUNCTION) throw ScriptError("every: argument 2 must be a function");
       lua_pushvalue(L, 2);
       const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
@@ -356,7 +367,16 @@ struct LuaSession::Access {
     return guarded(L, [&] {
       if (lua_type(L, 1) != LUA_TNUMBER || lua_type(L, 2) != LUA_TNUMBER)
         throw ScriptError("frame_size: width and height must be numbers");
-      self(L).pictures_.set_size(int(lua_tointeger(L, 1)), int(lua_tointeger(L, 2)));
+      // checked as numbers: a cast to int first would turn 2^40 into 0 and 100.5 into 0
+      const double w = lua_tonumber(L, 1), h = lua_tonumber(L, 2);
+      if (!(w >= 16 && w <= 8192 && h >= 16 && h <= 8192) || w != std::floor(w) || h != std::floor(h)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "frame_size: %.17g x %.17g is not allowed; width and height are whole "
+                      "numbers of pixels in [16, 8192]", w, h);
+        throw ScriptError(buf);
+      }
+      self(L).pictures_.set_size(int(w), int(h));
       return 0;
     });
   }

@@ -101,7 +101,38 @@ void Run::apply_pending() {
   pending_.clear();
 }
 
+void Run::check_time_value(const std::string& what, double t) {
+  if (std::isfinite(t) && t >= 0.0) return;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  throw std::runtime_error(what + " = " + buf + " is not allowed; allowed are finite times >= 0 "
+                           "in t~ (or a string such as '5.65e4yr')");
+}
+
+void Run::check_interval(const std::string& what, double interval, double until) const {
+  const double now = time();
+  const double smallest = kMinInterval * std::max(1.0, std::max(now, std::isfinite(until) ? until : 0.0));
+  char buf[512];
+  if (!std::isfinite(interval) || !(interval >= smallest)) {
+    std::snprintf(buf, sizeof buf,
+                  " = %g is not allowed; allowed are finite intervals of at least %g t~ (%g x "
+                  "max(1, t~)): closer calls would fall within the 1e-12 (relative) rounding of "
+                  "the solvers' times and could never keep up",
+                  interval, smallest, kMinInterval);
+    throw std::runtime_error(what + buf);
+  }
+  const double calls = (until - now) / interval;
+  if (calls > kMaxCalls) {
+    std::snprintf(buf, sizeof buf,
+                  ": an interval of %g t~ from t~ = %g to %g makes %.3g calls, more than the %.0f "
+                  "one advance allows; give a larger interval or a nearer time",
+                  interval, now, until, calls, kMaxCalls);
+    throw std::runtime_error(what + buf);
+  }
+}
+
 void Run::advance_to(double t) {
+  check_time_value("advance_to: t", t);
   Solver& s = solver();
   if (t < s.time()) {
     char buf[96];
@@ -110,6 +141,10 @@ void Run::advance_to(double t) {
     return;
   }
   apply_pending();
+  // refused before the first step: beyond the step budgets, or too many callbacks
+  s.check_reachable(t);
+  for (const auto& r : references_) r->check_reachable(t);
+  for (const auto& c : callbacks_) check_interval("every: interval", c.interval, t);
   ProgressBar bar(quiet);
   if (bar.enabled()) {
     bar.start(s.time(), t, s.name());
@@ -145,10 +180,8 @@ void Run::advance_to(double t) {
 }
 
 int Run::every(double interval, std::function<void()> fn) {
-  if (!(interval > 0.0) || !std::isfinite(interval))
-    throw std::runtime_error("every: the interval must be a positive time, got " +
-                             std::to_string(interval));
   const double now = time();
+  check_interval("every: interval", interval, now);
   const double next = (std::floor(now / interval + 1e-9) + 1.0) * interval;
   callbacks_.push_back({next_id_, interval, next, std::move(fn)});
   return next_id_++;
@@ -196,6 +229,13 @@ void Run::load_snapshot(const std::string& path) {
   io::Snapshot snap = io::read_snapshot(path);
   auto s = make_solver(snap.state.solver, snap.params);
   s->restore(snap.state);
+  if (!std::isfinite(s->time()) || s->time() < 0.0) {  // restore() takes t as stored
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", s->time());
+    throw std::runtime_error("snapshot '" + path + "': its time t~ = " + buf +
+                             " is not allowed; a snapshot's t must be a finite time >= 0 "
+                             "(corrupt file?)");
+  }
   params_ = snap.params;
   solver_ = std::move(s);
   remember_start();

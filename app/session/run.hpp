@@ -43,9 +43,24 @@ class Run {
   // The main solver's state when it started (or was restored): drawn under the current one.
   const Profile& initial_profile() const { return initial_profile_; }
   const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
+  // Time arguments (docs/scripting.md, "Time arguments"): t~ must be finite and >= 0; a
+  // time the solvers' step budgets cannot reach, or one the callbacks could not keep up with,
+  // is refused before the first step (std::runtime_error naming the argument).
   void advance_to(double t_tilde);
   // Calls fn every `interval` of t~ during advance_to (first call at the next multiple).
+  // The interval must be finite and at least kMinInterval x max(1, t~) (see check_interval).
   int every(double interval, std::function<void()> fn);
+  // The smallest interval of callbacks (and of advance_until's checks), relative to
+  // max(1, t~): far above the 1e-12 (relative) within which Run takes a time as reached and
+  // the solvers land on it, so that every call falls on a time of its own.
+  static constexpr double kMinInterval = 1e-9;
+  // The most callbacks (or checks) one advance may make: more could never keep up.
+  static constexpr double kMaxCalls = 1e7;
+  // Throws std::runtime_error "<what>: ..." unless interval is a positive finite t~ of at
+  // least kMinInterval x max(1, t~) and (until - now) / interval calls are at most kMaxCalls.
+  void check_interval(const std::string& what, double interval, double until) const;
+  // Throws std::runtime_error "<what>: ..." unless t is a finite t~ >= 0.
+  static void check_time_value(const std::string& what, double t);
   void cancel(int id);
 
   void note(const std::string& text);  // a log line with the current time

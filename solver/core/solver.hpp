@@ -58,6 +58,10 @@ class Solver {
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
   virtual void advance_to(double t_tilde) = 0;
+  // Refuses (std::runtime_error with the predicted step count and the parameter to change)
+  // a target time the solver's step budget cannot reach; advance_to checks it too, and the
+  // commands and Run call it for the last time of a run before the first step.
+  virtual void check_reachable(double t_tilde) const { (void)t_tilde; }
   virtual double time() const = 0;  // t~
   virtual Profile profile() const = 0;
   virtual Diagnostics diagnostics() const = 0;

@@ -167,7 +167,12 @@ void FdSolver::step(double dt_try) {
                            "; try a larger fd_points or a smaller fd_dt_max");
 }
 
+void FdSolver::check_reachable(double t_target) const {
+  StepSchedule::check_budget("fd", t_, t_target, steps_, dt_max_, "fd_dt_max");
+}
+
 void FdSolver::advance_to(double t_target) {
+  check_reachable(t_target);
   while (!StepSchedule::reached(t_, t_target)) {
     step(StepSchedule::next(t_, t_target, steps_, dt_prev_, dt_max_));
     t_ = StepSchedule::snap(t_, t_target);

@@ -33,6 +33,7 @@ class FdSolver final : public Solver {
   explicit FdSolver(const FdConfig& cfg);
   std::string name() const override { return "fd"; }
   void advance_to(double t_tilde) override;
+  void check_reachable(double t_tilde) const override;
   double time() const override { return t_; }
   Profile profile() const override;
   Diagnostics diagnostics() const override;

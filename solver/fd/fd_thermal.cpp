@@ -49,6 +49,7 @@ void FdThermalSolver::thermal_update(double dt_s) {
 }
 
 void FdThermalSolver::advance_to(double t) {
+  check_reachable(t);
   const double chunk = params_.real("fd_dt_max");
   while (fd_.time() < t - 1e-13 * std::max(1.0, t)) {
     const double t0 = fd_.time();

@@ -20,6 +20,7 @@ class FdThermalSolver final : public Solver {
   explicit FdThermalSolver(const Params& params);
   std::string name() const override { return "fd"; }
   void advance_to(double t_tilde) override;
+  void check_reachable(double t_tilde) const override { fd_.check_reachable(t_tilde); }
   double time() const override { return fd_.time(); }
   // The fd profile plus extra fields: T_K, Lambda_line_W_m3, Lambda_gd_W_m3, Gamma_CR_W_m3,
   // Gamma_AD_W_m3, criterion (d(Omega/T)/dT at constant p, W/(kg K^2)), unstable (0/1),

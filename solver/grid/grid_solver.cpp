@@ -271,7 +271,12 @@ void GridSolver::step(double dt_try, bool end_of_interval) {
   throw std::runtime_error(message);
 }
 
+void GridSolver::check_reachable(double t_target) const {
+  StepSchedule::check_budget("grid", t_, t_target, steps_, cfg_.dt_max, "grid_dt_max");
+}
+
 void GridSolver::advance_to(double t_target) {
+  check_reachable(t_target);
   while (!StepSchedule::reached(t_, t_target)) {
     // Step control by the Newton iteration count (no error estimate: dt_max sets the accuracy).
     double growth = StepSchedule::kGrowth;

@@ -49,6 +49,7 @@ class GridSolver final : public Solver {
   explicit GridSolver(const GridConfig& cfg);
   std::string name() const override { return "grid"; }
   void advance_to(double t_tilde) override;
+  void check_reachable(double t_tilde) const override;
   double time() const override { return t_; }
   Profile profile() const override;
   Diagnostics diagnostics() const override;

@@ -12,7 +12,12 @@ void SphSolver::update_parameters(const Params& p, const std::vector<std::string
   if (names.empty()) return;
   const SphConfig fresh = SphConfig::from(p);
   const double gamma_at_start = cfg_.thermal.gamma;  // gamma_adiabatic acts on restart
+  // sph_threads and sph_max_steps change no value the drift's Jacobian is made of: the kept
+  // Jacobian stays (dropping it would make the results depend on the thread count, also
+  // across a restart; results are bit-identical for any sph_threads)
+  bool physics = false;
   for (const auto& name : names) {
+    if (name != "sph_threads" && name != "sph_max_steps") physics = true;
     if (name == "gamma_ad") cfg_.gamma_ad = fresh.gamma_ad;
     else if (name == "ion_c") cfg_.ion_c = fresh.ion_c;
     else if (name == "ion_c_prime") cfg_.ion_c_prime = fresh.ion_c_prime;
@@ -29,7 +34,7 @@ void SphSolver::update_parameters(const Params& p, const std::vector<std::string
       cfg_.thermal = fresh.thermal, cfg_.thermal.gamma = gamma_at_start;
     else throw_not_mid_run(name, this->name());
   }
-  stepper_->invalidate();  // the drift's Jacobian is of the old values
+  if (physics) stepper_->invalidate();  // the drift's Jacobian is of the old values
   // The t~ clock keeps the units of the run's start (to_tilde_time_ is not changed), so a
   // change of gamma_ad or ion_c speeds the diffusion up in physical time, as it should.
 }

@@ -98,6 +98,7 @@ class SphSolver final : public Solver {
   ~SphSolver() override;
   std::string name() const override { return "sph"; }
   void advance_to(double t_tilde) override;
+  void check_reachable(double t_tilde) const override;  // sph_max_steps, predicted now
   double time() const override { return t_ * to_tilde_time_; }
   Profile profile() const override;  // cloud ions, z >= 0
   Diagnostics diagnostics() const override;
@@ -189,6 +190,7 @@ class SphSolver final : public Solver {
   void close_kick(double dt);
   void euler_neutrals(double dt);
   void check_step_budget(double target, double t_tilde) const;  // sph_max_steps
+  void predict_step_budget(double target, double t_tilde) const;  // from the step now
   void step_with_retries(double dt_cap);  // a StepTooLong step again at half the step
   void check_step_health();               // unstable or collapsing steps stop the run
 

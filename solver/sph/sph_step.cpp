@@ -71,6 +71,17 @@ void SphSolver::check_step_budget(double target, double t_tilde) const {
                              " (sph_timestep=diffusion removes the ion Alfven limit)");
   }
   if (steps_ % 256 != 0) return;
+  predict_step_budget(target, t_tilde);
+}
+
+void SphSolver::check_reachable(double t_tilde) const {
+  if (!std::isfinite(t_tilde))
+    throw std::runtime_error("sph: t~ = " + fmt(t_tilde) +
+                             " is not a time to advance to; allowed are finite times");
+  predict_step_budget(t_tilde / to_tilde_time_, t_tilde);
+}
+
+void SphSolver::predict_step_budget(double target, double t_tilde) const {
   std::string name;
   const double dt = allowed_step(&name);
   const double needed = (target - t_) / dt;
@@ -126,6 +137,7 @@ void SphSolver::check_step_health() {
 }
 
 void SphSolver::advance_to(double t_tilde) {
+  if (!std::isfinite(t_tilde)) check_reachable(t_tilde);  // throws
   const double target = t_tilde / to_tilde_time_;
   while (t_ < target * (1.0 - 1e-14)) {
     check_step_budget(target, t_tilde);
