@@ -20,7 +20,7 @@ targets=()
 if [ "${1:-}" = "--core" ]; then
   shift
   targets=("${core_targets[@]}")
-  label="^($(IFS='|'; echo "${core_targets[*]}"))$"
+  label="/($(IFS='|'; echo "${core_targets[*]}"))$"  # the tests' labels are folder/executable
   set -- -L "$label" "$@"
 fi
 launcher=()

@@ -104,7 +104,6 @@ TEST(ThreadsAcrossRestart, SphResultsAreBitIdentical) {
   ASSERT_EQ(rd.code, 0) << rd.output;
   const std::string direct = slurp(out / "direct.csv");
   ASSERT_FALSE(direct.empty());
-  EXPECT_EQ(direct, slurp(out / "restarted.csv"));
-  EXPECT_EQ(direct, slurp(out / "midrun.csv"));
-  EXPECT_EQ(direct, slurp(out / "cli.csv"));
+  for (const char* f : {"restarted.csv", "midrun.csv", "cli.csv"})  // byte for byte
+    EXPECT_TRUE(slurp(out / f) == direct) << f << " differs from direct.csv";
 }

@@ -72,7 +72,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "give a nearer time or a larger fd_dt_max"},
         CliCase{"grid --set grid_points=50 --times 1e300", 1,
                 "grid: reaching t~ = 1e+300 needs at least 2e+302 steps (grid_dt_max = 0.005)"},
-        CliCase{"sph --set sph_particles=100 --times 1e300", 1, "more than sph_max_steps"}));
+        CliCase{"sph --set sph_particles=100 --times 1e300", 1, "more than sph_max_steps"}),
+    [](const ::testing::TestParamInfo<CliCase>& i) { return "case" + std::to_string(i.index); });
 
 TEST(CliTimes, StabilityNamesItsOwnOption) {
   const Result r = run("stability --t nan");
@@ -118,7 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
         LuaCase{"every(0/0, function() end)", "every: interval = "},
         LuaCase{"every(1e-3, function() end)\nadvance_to(1e5)",
                 "every: interval: an interval of 0.001 t~ from t~ = 0 to 100000 makes 1e+08 calls, "
-                "more than the 10000000 one advance allows"}));
+                "more than the 10000000 one advance allows"}),
+    [](const ::testing::TestParamInfo<LuaCase>& i) { return "case" + std::to_string(i.index); });
 
 TEST(LuaTimes, ConsoleReportsAndGoesOn) {
   const Result r = run("console",

@@ -57,7 +57,9 @@ TEST(RenderCli, FdWritesFramesLastPngAndMovie) {
   const Result r = run(std::string(kFd) + "--out " + d.string() + " --frames " + (d / "frames").string() +
                        " --png " + (d / "last.png").string() + " --movie " + (d / "fd.mp4").string() +
                        " --size 320x180 --layout full");
-  ASSERT_EQ(r.code, 0) << r.output;
+  // without ffmpeg the movie fails: the other outputs are written and the run exits 1
+  const bool have_ffmpeg = !adl::render::find_executable("ffmpeg").empty();
+  ASSERT_EQ(r.code, have_ffmpeg ? 0 : 1) << r.output;
   for (const char* f : {"fd_00000.png", "fd_00001.png", "fd_00002.png"})
     EXPECT_TRUE(fs::is_regular_file(d / "frames" / f)) << f;
   EXPECT_FALSE(fs::exists(d / "frames" / "fd_00003.png"));
@@ -91,14 +93,17 @@ TEST(RenderCli, SameRunGivesByteIdenticalPng) {
   fs::remove_all(d);
 }
 
-TEST(RenderCli, MissingFfmpegIsAMessageAndTheRunGoesOn) {
+// the run goes on (its tables and the --png are written), then exits 1: the movie failed
+TEST(RenderCli, MissingFfmpegIsAMessageTheRunGoesOnAndExitsOne) {
   const fs::path d = temp_dir("noffmpeg");
   fs::create_directories(d / "empty_bin");
   const Result r = run(std::string(kFd) + "--out " + d.string() + " --movie " + (d / "m.mp4").string() +
                            " --png " + (d / "last.png").string() + " --size 160x120",
                        "PATH=" + (d / "empty_bin").string());
-  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("'ffmpeg' was not found on PATH"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--movie: " + (d / "m.mp4").string() + " was not written"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("apt-get install ffmpeg"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "m.mp4"));
   EXPECT_TRUE(fs::is_regular_file(d / "last.png"));
