@@ -105,7 +105,7 @@ Options parse(const std::vector<std::string>& args) {
     }
   }
   if (!n_spec.empty()) o.n = parse_counts("--N", n_spec);
-  o.t = app::parse_time(t_spec, o.params.tilde_units());
+  o.t = app::parse_time(t_spec, o.params.tilde_units(), "--t");
   if (!(o.t > 0)) throw app::UsageError("--t: give a time > 0");
   if (!o.out_dir.empty()) app::prepare_out_dir(o.out_dir);
   return o;
