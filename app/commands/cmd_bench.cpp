@@ -87,7 +87,11 @@ Options parse(const std::vector<std::string>& args) {
     } else if (a == "--max-wall") {
       o.max_wall = parse_real(a, value(), 0);
     } else if (a == "--set") {
-      o.params.assign(value());
+      try {
+        o.params.assign(value());
+      } catch (const ParamError& e) {  // a usage error: exit 2 like the run commands
+        throw app::UsageError(std::string("--set: ") + e.what());
+      }
     } else if (a == "--out") {
       o.out_dir = value();
     } else if (a == "--markdown") {
@@ -101,7 +105,7 @@ Options parse(const std::vector<std::string>& args) {
     }
   }
   if (!n_spec.empty()) o.n = parse_counts("--N", n_spec);
-  o.t = app::parse_time(t_spec, o.params.tilde_units());
+  o.t = app::parse_time(t_spec, o.params.tilde_units(), "--t");
   if (!(o.t > 0)) throw app::UsageError("--t: give a time > 0");
   if (!o.out_dir.empty()) app::prepare_out_dir(o.out_dir);
   return o;
