@@ -22,9 +22,13 @@ file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp
      # every module's section of the one parameter table
      ${CMAKE_SOURCE_DIR}/solver/sph/params.cpp ${CMAKE_SOURCE_DIR}/solver/grid/params.cpp)
+list(FILTER ADL_CORE_SOURCES EXCLUDE REGEX "/atomic_file\\.cpp$")
+# adl_files: write to a temporary, commit by rename (every writer: solver/io and render/)
+add_library(adl_files STATIC ${CMAKE_SOURCE_DIR}/solver/io/atomic_file.cpp)
+target_include_directories(adl_files PUBLIC ${CMAKE_SOURCE_DIR})
 add_library(adl_core STATIC ${ADL_CORE_SOURCES})
 target_include_directories(adl_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(adl_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5)
+target_link_libraries(adl_core PUBLIC adl_files hdf5::hdf5_cpp hdf5::hdf5)
 target_compile_definitions(adl_core PUBLIC ADL_VERSION="${PROJECT_VERSION}")
 add_library(adl_solver INTERFACE)
 target_link_libraries(adl_solver INTERFACE adl_core)
@@ -61,7 +65,7 @@ add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
 target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
 find_package(Threads REQUIRED)  # PNG sequences compress on worker threads
-target_link_libraries(adl_render PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
+target_link_libraries(adl_render PUBLIC adl_files PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB
                       Threads::Threads)
 
 # --- window/: the live window of `adlayer view` (SDL2), on app's session and pictures --

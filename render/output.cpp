@@ -18,6 +18,8 @@
 // libstb.so already holds the implementation: only the declarations here.
 #include <stb_image_write.h>
 
+#include "solver/io/atomic_file.hpp"
+
 extern char** environ;
 
 namespace adl::render {
@@ -34,8 +36,19 @@ void write_png(const std::string& path, const Image& image) {
     rgb[j + 2] = image.rgba[i + 2];
   }
   stbi_write_png_compression_level = 5;
-  if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
-    throw OutputError("cannot write PNG '" + path + "'");
+  // Encoded in memory, then written atomically (temporary, checked write, rename): a full
+  // disk leaves the previous file, not a truncated PNG.
+  std::string png;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 3, rgb.data(), image.width * 3))
+    throw OutputError("cannot encode PNG '" + path + "'");
+  try {
+    io::write_file_atomically(path, png);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(std::string("PNG: ") + e.what());
+  }
 }
 
 PngSequence::PngSequence(std::string dir, std::string prefix, int threads)
@@ -139,7 +152,8 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height,
     args.push_back("-vf");
     args.push_back("pad=ceil(iw/2)*2:ceil(ih/2)*2");
   }
-  args.push_back(path);
+  file_ = std::make_unique<io::AtomicFile>(path, true);  // ffmpeg picks the format by name
+  args.push_back(file_->temp_path());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -206,8 +220,14 @@ void MovieWriter::finish() {
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
+  auto file = std::move(file_);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw OutputError("ffmpeg failed to write movie '" + path_ + "'");
+    throw OutputError("ffmpeg failed to write movie '" + path_ + "'");  // ~AtomicFile removes it
+  try {
+    file->commit();
+  } catch (const std::runtime_error& e) {
+    throw OutputError(std::string("movie: ") + e.what());
+  }
 }
 
 }  // namespace adl::render

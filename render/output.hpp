@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,10 @@
 
 #include "render/context.hpp"
 
+namespace adl::io {
+class AtomicFile;
+}
+
 namespace adl::render {
 
 class OutputError : public std::runtime_error {
@@ -19,7 +24,8 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Writes an RGBA image as PNG; throws OutputError when the file cannot be written.
+// Writes an RGBA image as PNG, atomically (io::write_file_atomically: a failure leaves the
+// previous file and no temporary); throws OutputError naming the file when it cannot.
 void write_png(const std::string& path, const Image& image);
 
 // DIR/frame_00000.png, DIR/frame_00001.png, ... (DIR is created). PNG compression is
@@ -66,8 +72,9 @@ struct MovieOptions {
   std::string ffmpeg = "ffmpeg";  // program name or path
 };
 
-// A movie written by ffmpeg (libx264, yuv420p). The constructor throws OutputError with
-// a message that says how to get ffmpeg when it is not installed.
+// A movie written by ffmpeg (libx264, yuv420p) to a temporary <stem>.tmp-<pid><ext> beside
+// the path, renamed when ffmpeg exits 0 (else removed). The constructor throws OutputError
+// with a message that says how to get ffmpeg when it is not installed.
 class MovieWriter {
  public:
   MovieWriter(const std::string& path, int width, int height, const MovieOptions& options = {});
@@ -87,6 +94,7 @@ class MovieWriter {
   int pipe_fd_ = -1;
   int pid_ = -1;
   int frames_ = 0;
+  std::unique_ptr<io::AtomicFile> file_;  // the temporary ffmpeg writes
 };
 
 }  // namespace adl::render

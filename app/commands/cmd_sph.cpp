@@ -3,7 +3,7 @@
 // DIR/sph_summary.csv and DIR/sph.h5 (the same data with units).
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/cli.hpp"
@@ -11,6 +11,7 @@
 #include "app/pictures/picture_output.hpp"
 #include "app/pictures/sph_frame.hpp"
 #include "app/session/run.hpp"
+#include "solver/io/atomic_file.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/io/particles_io.hpp"
@@ -30,8 +31,7 @@ const char* const kSummaryNames[] = {"t_tilde", "t_yr", "steps", "dt_tilde", "ne
                                      "com_z_tilde", "rho_c_tilde", "B_c_tilde", "wall_s"};
 
 void write_summary_csv(const std::string& summary_path, const std::vector<Row>& rows) {
-  std::ofstream f(summary_path);
-  if (!f) throw std::runtime_error("cannot write '" + summary_path + "'");
+  std::ostringstream f;  // written atomically at the end
   f.precision(10);
   for (const char* n : kSummaryNames) f << n << ",";
   f << "limiter\n";
@@ -40,7 +40,7 @@ void write_summary_csv(const std::string& summary_path, const std::vector<Row>& 
       << "," << r.flux_carried << "," << r.flux_escaped << "," << r.bared << "," << r.escaped
       << "," << r.envelope << "," << r.com << "," << r.rho_c << "," << r.B_c << "," << r.wall
       << "," << r.limiter << "\n";
-  if (!f) throw std::runtime_error("error while writing '" + summary_path + "'");
+  io::write_file_atomically(summary_path, f.str());
 }
 
 void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows) {
@@ -136,6 +136,7 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
   write_summary_h5(h5, rows);
   write_bared_events_h5(h5, solver.bared_events());
+  h5.commit();  // built in memory during the run, written atomically now
   std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
               o.out_dir.c_str());
   solver.set_progress_hook(nullptr);

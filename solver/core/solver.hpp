@@ -51,7 +51,26 @@ struct SolverState {
   std::vector<std::pair<std::string, double>> scalars;
   const std::vector<double>& array(const std::string& name) const;  // throws naming it
   double scalar(const std::string& name) const;                     // throws naming it
+  // Checked reads for restore(): a snapshot is outside input. Each throws std::runtime_error
+  // naming the field when it is missing, non-finite, out of [lo, hi] or (integer, flag) not
+  // a whole number (a flag: 0 or 1), so no undefined double-to-integer cast is reached.
+  double real(const std::string& name, double lo, double hi) const;
+  long integer(const std::string& name, long lo, long hi) const;
+  bool flag(const std::string& name) const;
+  // An array of `size` finite values (size npos: any length).
+  const std::vector<double>& finite_array(const std::string& name, size_t size = size_t(-1)) const;
+  // Whole numbers in [lo, hi], converted.
+  std::vector<long> integer_array(const std::string& name, long lo, long hi,
+                                  size_t size = size_t(-1)) const;
+  [[noreturn]] void refuse(const std::string& field, const std::string& why) const;
 };
+// Sane bounds of restored times (t~, code time) and counts (steps, iterations, ids): a
+// forged 1e300 is refused rather than carried into a run.
+constexpr double kMaxRestoredTime = 1e15;
+constexpr long kMaxRestoredCount = 1L << 53;
+constexpr double kMaxRestoredReal = 1e300;
+// x is finite, whole and in [lo, hi] (a double-to-integer cast of it is defined).
+bool is_integer_in(double x, long lo, long hi);
 
 class Solver {
  public:

@@ -282,14 +282,22 @@ void FdSolver::restore(const SolverState& st) {
   for (double v : phi)
     if (!(v >= 0.0) || !std::isfinite(v))
       throw std::runtime_error("fd snapshot holds an invalid flux-to-mass ratio (corrupt file?)");
+  st.finite_array("phi_prev", n_);
+  // every scalar checked before anything is changed
+  const double t = st.real("t_tilde", 0.0, kMaxRestoredTime);
+  const double dt_prev = st.real("dt_prev", 0.0, kMaxRestoredTime);
+  const long steps = st.integer("steps", 0, kMaxRestoredCount);
+  const long newton_total = st.integer("newton_total", 0, kMaxRestoredCount);
+  const double eps = st.real("eps", 0.0, kMaxRestoredReal);
+  const double dt_max = st.real("dt_max", 0.0, kMaxRestoredTime);
   phi_ = phi;
   phi_prev_ = phi_prev;
-  t_ = st.scalar("t_tilde");
-  dt_prev_ = st.scalar("dt_prev");
-  steps_ = long(st.scalar("steps"));
-  newton_total_ = long(st.scalar("newton_total"));
-  cfg_.eps = st.scalar("eps");
-  cfg_.dt_max = dt_max_ = st.scalar("dt_max");
+  t_ = t;
+  dt_prev_ = dt_prev;
+  steps_ = steps;
+  newton_total_ = newton_total;
+  cfg_.eps = eps;
+  cfg_.dt_max = dt_max_ = dt_max;
   compute_B(phi_, B_);
 }
 

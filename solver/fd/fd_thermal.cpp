@@ -107,9 +107,12 @@ SolverState FdThermalSolver::snapshot() const {
 
 void FdThermalSolver::restore(const SolverState& st) {
   const auto& T = st.array("T_K");  // throws naming it for an isothermal snapshot
-  fd_.restore(st);
   if (T.size() != T_.size())
     throw std::runtime_error("fd snapshot temperature has the wrong number of points");
+  for (size_t k = 0; k < T.size(); ++k)
+    if (!(T[k] > 0.0) || !std::isfinite(T[k]))
+      st.refuse("T_K", "holds a non-positive or non-finite temperature at " + std::to_string(k));
+  fd_.restore(st);
   T_ = T;
 }
 

@@ -406,7 +406,7 @@ void GridSolver::restore(const SolverState& st) {
   if (st.solver != name())
     throw std::runtime_error("snapshot is of solver '" + st.solver + "', not 'grid'");
   if (st.scalar("points") != double(n_))
-    throw std::runtime_error("grid snapshot has " + std::to_string(long(st.scalar("points"))) +
+    throw std::runtime_error("grid snapshot has " + std::to_string(st.scalar("points")) +
                              " points but the solver has " + std::to_string(n_) +
                              " (set grid_points to match)");
   const bool truncated = st.scalar("edge") != 0.0;
@@ -427,19 +427,32 @@ void GridSolver::restore(const SolverState& st) {
         throw std::runtime_error(std::string("grid snapshot array '") + names[k] +
                                  "' holds a non-finite value (corrupt file?)");
   }
+  // every scalar checked before anything is changed
+  const double t = st.real("t_tilde", 0.0, kMaxRestoredTime);
+  const double dt_prev = st.real("dt_prev", 0.0, kMaxRestoredTime);
+  const long steps = st.integer("steps", 0, kMaxRestoredCount);
+  const long newton_total = st.integer("newton_total", 0, kMaxRestoredCount);
+  const int last_iterations = int(st.integer("last_iterations", 0, 1L << 30));
+  const bool history_valid = st.flag("history_valid");
+  const double eps = st.real("eps", 0.0, kMaxRestoredReal);
+  const double dt_max = st.real("dt_max", 0.0, kMaxRestoredTime);
+  const double viscosity = st.real("viscosity", 0.0, kMaxRestoredReal);
+  const double viscosity_linear = st.real("viscosity_linear", 0.0, kMaxRestoredReal);
+  const bool drift = st.flag("drift");
+  const double time_ratio = st.real("time_ratio", 0.0, kMaxRestoredReal);
   for (int k = 0; k < 7; ++k) *targets[k] = st.array(names[k]);
-  t_ = st.scalar("t_tilde");
-  dt_prev_ = st.scalar("dt_prev");
-  steps_ = long(st.scalar("steps"));
-  newton_total_ = long(st.scalar("newton_total"));
-  last_iterations_ = int(st.scalar("last_iterations"));
-  history_valid_ = st.scalar("history_valid") != 0.0;
-  cfg_.eps = st.scalar("eps");
-  cfg_.dt_max = st.scalar("dt_max");
-  cfg_.viscosity = st.scalar("viscosity");
-  cfg_.viscosity_linear = st.scalar("viscosity_linear");
-  cfg_.drift = st.scalar("drift") != 0.0;
-  cfg_.time_ratio = st.scalar("time_ratio");
+  t_ = t;
+  dt_prev_ = dt_prev;
+  steps_ = steps;
+  newton_total_ = newton_total;
+  last_iterations_ = last_iterations;
+  history_valid_ = history_valid;
+  cfg_.eps = eps;
+  cfg_.dt_max = dt_max;
+  cfg_.viscosity = viscosity;
+  cfg_.viscosity_linear = viscosity_linear;
+  cfg_.drift = drift;
+  cfg_.time_ratio = time_ratio;
   r2_ = cfg_.time_ratio * cfg_.time_ratio;
   set_edge_coefficient();
 }

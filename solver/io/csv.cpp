@@ -1,5 +1,7 @@
 #include "solver/io/csv.hpp"
 
+#include "solver/io/atomic_file.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -8,9 +10,10 @@
 namespace adl::io {
 
 namespace {
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "': check that the folder exists and is writable");
+// The text is built in memory and written by write_file_atomically (temporary, checked
+// write and close, rename): a full disk leaves the previous file, not a truncated one.
+std::ostringstream text_buffer() {
+  std::ostringstream f;
   f.precision(10);
   return f;
 }
@@ -23,7 +26,7 @@ std::string time_label(double t) {
 }
 
 void write_profile_csv(const std::string& path, const Profile& p, const TildeUnits& u) {
-  auto f = open_for_writing(path);
+  auto f = text_buffer();
   f << "# t_tilde=" << p.t_tilde << " t_yr=" << p.t_tilde * u.time / si::yr << "\n";
   f << "z_tilde,sigma_tilde,rho_tilde,B_tilde,vd_tilde,v_tilde,z_AU,rho_kg_m3,B_nT,vd_m_s,v_m_s";
   for (const auto& [name, data] : p.extra) f << ',' << name;
@@ -37,18 +40,18 @@ void write_profile_csv(const std::string& path, const Profile& p, const TildeUni
     for (const auto& [name, data] : p.extra) f << ',' << (i < data.size() ? data[i] : 0.0);
     f << '\n';
   }
-  if (!f) throw std::runtime_error("error while writing '" + path + "'");
+  write_file_atomically(path, f.str());
 }
 
 void write_table_csv(const std::string& path, const Table& t) {
-  auto f = open_for_writing(path);
+  auto f = text_buffer();
   for (size_t c = 0; c < t.columns.size(); ++c) f << (c ? "," : "") << t.columns[c];
   f << '\n';
   for (const auto& row : t.rows) {
     for (size_t c = 0; c < row.size(); ++c) f << (c ? "," : "") << row[c];
     f << '\n';
   }
-  if (!f) throw std::runtime_error("error while writing '" + path + "'");
+  write_file_atomically(path, f.str());
 }
 
 Table read_table_csv(const std::string& path, std::string* first_comment) {

@@ -1,6 +1,10 @@
 #include "solver/io/hdf5_file.hpp"
 
+#include <sys/stat.h>
+
 #include <stdexcept>
+
+#include "solver/io/atomic_file.hpp"
 
 namespace adl::io {
 
@@ -17,25 +21,69 @@ H5::H5Object* open_object(H5::H5File& f, const std::string& path, H5::Group& g, 
   g = f.openGroup(path);
   return &g;
 }
+
+std::string h5_detail(const H5::Exception& e) {
+  const std::string f = e.getFuncName(), m = e.getDetailMsg();
+  return f.empty() ? m : f + ": " + m;
+}
 }  // namespace
+
+// ---------------------------------------------------------------------------- H5Writer
 
 H5Writer::H5Writer(const std::string& path) : path_(path) {
   H5::Exception::dontPrint();
   try {
-    file_ = H5::H5File(path, H5F_ACC_TRUNC);
-  } catch (const H5::Exception&) {
-    throw std::runtime_error("cannot create HDF5 file '" + path + "'");
+    H5::FileAccPropList fapl;
+    fapl.setCore(size_t(1) << 20, false);  // in memory, grown by 1 MiB; commit() writes it
+    file_ = H5::H5File(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
+    open_ = true;
+  } catch (const H5::Exception& e) {
+    fail("cannot create (" + h5_detail(e) + ")");
   }
 }
 
+H5Writer::~H5Writer() {
+  if (!open_) return;
+  try {
+    file_.close();  // in memory: nothing reaches the disk
+  } catch (const H5::Exception&) {
+  }
+}
+
+void H5Writer::fail(const std::string& what) const {
+  throw std::runtime_error("HDF5 file '" + path_ + "': " + what);
+}
+
+void H5Writer::commit() {
+  if (!open_) fail("already written or discarded");
+  std::vector<char> image;
+  try {
+    file_.flush(H5F_SCOPE_GLOBAL);
+    const ssize_t n = H5Fget_file_image(file_.getId(), nullptr, 0);
+    if (n <= 0) fail("cannot take the image of the file");
+    image.resize(size_t(n));
+    if (H5Fget_file_image(file_.getId(), image.data(), image.size()) != n)
+      fail("cannot take the image of the file");
+    open_ = false;
+    file_.close();
+  } catch (const H5::Exception& e) {
+    fail("cannot finish (" + h5_detail(e) + ")");
+  }
+  write_file_atomically(path_, image.data(), image.size());
+}
+
 void H5Writer::group(const std::string& path) {
-  std::string partial;
-  size_t pos = 0;
-  while (pos != std::string::npos) {
-    pos = path.find('/', pos + 1);
-    partial = path.substr(0, pos);
-    if (partial.empty() || partial == "/") continue;
-    if (H5Lexists(file_.getId(), partial.c_str(), H5P_DEFAULT) <= 0) file_.createGroup(partial);
+  try {
+    std::string partial;
+    size_t pos = 0;
+    while (pos != std::string::npos) {
+      pos = path.find('/', pos + 1);
+      partial = path.substr(0, pos);
+      if (partial.empty() || partial == "/") continue;
+      if (H5Lexists(file_.getId(), partial.c_str(), H5P_DEFAULT) <= 0) file_.createGroup(partial);
+    }
+  } catch (const H5::Exception& e) {
+    fail("cannot create group '" + path + "' (" + h5_detail(e) + ")");
   }
 }
 
@@ -43,10 +91,14 @@ void H5Writer::dataset(const std::string& path, const std::vector<double>& data,
                        const std::string& unit, const std::string& description) {
   const size_t slash = path.rfind('/');
   if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
-  hsize_t dims[1] = {data.size()};
-  H5::DataSpace space(1, dims);
-  H5::DataSet ds = file_.createDataSet(path, H5::PredType::NATIVE_DOUBLE, space);
-  if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  try {
+    hsize_t dims[1] = {data.size()};
+    H5::DataSpace space(1, dims);
+    H5::DataSet ds = file_.createDataSet(path, H5::PredType::NATIVE_DOUBLE, space);
+    if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  } catch (const H5::Exception& e) {
+    fail("cannot write dataset '" + path + "' (" + h5_detail(e) + ")");
+  }
   attribute(path, "unit", unit);
   attribute(path, "description", description);
 }
@@ -55,30 +107,62 @@ void H5Writer::dataset_int(const std::string& path, const std::vector<int>& data
                            const std::string& description) {
   const size_t slash = path.rfind('/');
   if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
-  hsize_t dims[1] = {data.size()};
-  H5::DataSpace space(1, dims);
-  H5::DataSet ds = file_.createDataSet(path, H5::PredType::NATIVE_INT, space);
-  if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_INT);
+  try {
+    hsize_t dims[1] = {data.size()};
+    H5::DataSpace space(1, dims);
+    H5::DataSet ds = file_.createDataSet(path, H5::PredType::NATIVE_INT, space);
+    if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_INT);
+  } catch (const H5::Exception& e) {
+    fail("cannot write dataset '" + path + "' (" + h5_detail(e) + ")");
+  }
   attribute(path, "unit", std::string("1"));
   attribute(path, "description", description);
 }
 
+void H5Writer::dataset_strings(const std::string& path, const std::vector<std::string>& data,
+                               const std::string& description) {
+  const size_t slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
+  try {
+    std::vector<const char*> ptrs;
+    ptrs.reserve(data.size());
+    for (const auto& s : data) ptrs.push_back(s.c_str());
+    hsize_t dims[1] = {data.size()};
+    H5::DataSpace space(1, dims);
+    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    type.setCset(H5T_CSET_UTF8);
+    H5::DataSet ds = file_.createDataSet(path, type, space);
+    if (!data.empty()) ds.write(ptrs.data(), type);
+  } catch (const H5::Exception& e) {
+    fail("cannot write dataset '" + path + "' (" + h5_detail(e) + ")");
+  }
+  if (!description.empty()) attribute(path, "description", description);
+}
+
 void H5Writer::attribute(const std::string& object, const std::string& name, double value) {
-  H5::Group g;
-  H5::DataSet d;
-  H5::H5Object* obj = open_object(file_, object, g, d);
-  H5::Attribute a = obj->createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace());
-  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::H5Object* obj = open_object(file_, object, g, d);
+    H5::Attribute a = obj->createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace());
+    a.write(H5::PredType::NATIVE_DOUBLE, &value);
+  } catch (const H5::Exception& e) {
+    fail("cannot write attribute '" + name + "' of '" + object + "' (" + h5_detail(e) + ")");
+  }
 }
 
 void H5Writer::attribute(const std::string& object, const std::string& name,
                          const std::string& value) {
-  H5::Group g;
-  H5::DataSet d;
-  H5::H5Object* obj = open_object(file_, object, g, d);
-  H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
-  H5::Attribute a = obj->createAttribute(name, type, H5::DataSpace());
-  a.write(type, value.empty() ? std::string(" ") : value);
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::H5Object* obj = open_object(file_, object, g, d);
+    H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
+    H5::Attribute a = obj->createAttribute(name, type, H5::DataSpace());
+    a.write(type, value.empty() ? std::string(" ") : value);
+  } catch (const H5::Exception& e) {
+    fail("cannot write attribute '" + name + "' of '" + object + "' (" + h5_detail(e) + ")");
+  }
 }
 
 void H5Writer::provenance(const Params& params, const std::string& command_line,
@@ -100,13 +184,19 @@ void H5Writer::provenance(const Params& params, const std::string& command_line,
   }
 }
 
+// ---------------------------------------------------------------------------- H5Reader
+
 H5Reader::H5Reader(const std::string& path) : path_(path) {
   H5::Exception::dontPrint();
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) fail("cannot open (no such file or not readable)");
+  if (!S_ISREG(st.st_mode)) fail("not a regular file");
+  file_bytes_ = static_cast<unsigned long long>(st.st_size);
   try {
     if (H5::H5File::isHdf5(path) <= 0) fail("not an HDF5 file");
     file_ = H5::H5File(path, H5F_ACC_RDONLY);
   } catch (const H5::Exception&) {
-    fail("cannot open");
+    fail("cannot open (not an HDF5 file, or a corrupt one)");
   }
 }
 
@@ -126,17 +216,66 @@ bool H5Reader::exists(const std::string& p) const {
   return true;
 }
 
+bool H5Reader::is_dataset(const std::string& p) const {
+  if (p == "/" || !exists(p)) return false;
+  try {
+    return file_.childObjType(p) == H5O_TYPE_DATASET;
+  } catch (const H5::Exception&) {
+    fail("cannot inspect '" + p + "'");
+  }
+}
+
+hsize_t H5Reader::checked_extent(H5::DataSet& ds, const std::string& p) const {
+  H5::DataSpace space = ds.getSpace();
+  if (space.getSimpleExtentNdims() != 1) fail("dataset '" + p + "' is not one-dimensional");
+  hsize_t n = 0;
+  space.getSimpleExtentDims(&n);
+  const size_t element = ds.getDataType().getSize();
+  // Every element adlayer writes is stored (no compression, no fill-only datasets): an extent
+  // that needs more bytes than the file has is forged or corrupt; refuse before allocating.
+  if (element == 0 || n > file_bytes_ / element)
+    fail("dataset '" + p + "' claims " + std::to_string(n) + " elements, more than the file's " +
+         std::to_string(file_bytes_) + " bytes can hold (corrupt file?)");
+  return n;
+}
+
 std::vector<double> H5Reader::dataset(const std::string& p) const {
   if (!exists(p)) fail("missing dataset '" + p + "'");
   try {
+    if (file_.childObjType(p) != H5O_TYPE_DATASET) fail("'" + p + "' is not a dataset");
     H5::DataSet ds = file_.openDataSet(p);
-    H5::DataSpace space = ds.getSpace();
-    if (space.getSimpleExtentNdims() != 1) fail("dataset '" + p + "' is not one-dimensional");
-    hsize_t n = 0;
-    space.getSimpleExtentDims(&n);
+    const H5T_class_t cls = ds.getTypeClass();
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("dataset '" + p + "' is not numeric");
+    const hsize_t n = checked_extent(ds, p);
     std::vector<double> v(n);
     if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
     return v;
+  } catch (const H5::Exception&) {
+    fail("cannot read dataset '" + p + "'");
+  }
+}
+
+std::vector<std::string> H5Reader::dataset_strings(const std::string& p) const {
+  if (!exists(p)) fail("missing dataset '" + p + "'");
+  try {
+    if (file_.childObjType(p) != H5O_TYPE_DATASET) fail("'" + p + "' is not a dataset");
+    H5::DataSet ds = file_.openDataSet(p);
+    if (ds.getTypeClass() != H5T_STRING) fail("dataset '" + p + "' is not text");
+    H5::StrType stored = ds.getStrType();
+    if (!stored.isVariableStr()) fail("dataset '" + p + "' is not variable-length text");
+    const hsize_t n = checked_extent(ds, p);
+    std::vector<char*> ptrs(n, nullptr);
+    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    type.setCset(stored.getCset());
+    std::vector<std::string> out;
+    if (n) {
+      ds.read(ptrs.data(), type);
+      out.reserve(n);
+      for (char* s : ptrs) out.emplace_back(s ? s : "");
+      H5::DataSpace space = ds.getSpace();
+      H5Dvlen_reclaim(type.getId(), space.getId(), H5P_DEFAULT, ptrs.data());
+    }
+    return out;
   } catch (const H5::Exception&) {
     fail("cannot read dataset '" + p + "'");
   }
@@ -155,6 +294,8 @@ double H5Reader::attribute_double(const std::string& object, const std::string& 
     H5::Attribute a = open_object(file_, object, g, d)->openAttribute(name);
     if (a.getTypeClass() != H5T_FLOAT && a.getTypeClass() != H5T_INTEGER)
       fail("attribute '" + name + "' of '" + object + "' is not a number");
+    if (a.getSpace().getSimpleExtentNpoints() != 1)
+      fail("attribute '" + name + "' of '" + object + "' is not a single number");
     double v = 0;
     a.read(H5::PredType::NATIVE_DOUBLE, &v);
     return v;
@@ -170,6 +311,8 @@ std::string H5Reader::attribute_string(const std::string& object, const std::str
     H5::DataSet d;
     H5::Attribute a = open_object(file_, object, g, d)->openAttribute(name);
     if (a.getTypeClass() != H5T_STRING) fail("attribute '" + name + "' of '" + object + "' is not text");
+    if (a.getSpace().getSimpleExtentNpoints() != 1)
+      fail("attribute '" + name + "' of '" + object + "' is not a single text");
     std::string v;
     a.read(a.getStrType(), v);
     return v;
@@ -180,20 +323,31 @@ std::string H5Reader::attribute_string(const std::string& object, const std::str
 
 std::vector<std::string> H5Reader::attribute_names(const std::string& object) const {
   if (!exists(object)) fail("missing object '" + object + "'");
-  H5::Group g;
-  H5::DataSet d;
-  H5::H5Object* obj = open_object(file_, object, g, d);
-  std::vector<std::string> names;
-  for (int i = 0, n = obj->getNumAttrs(); i < n; ++i) names.push_back(obj->openAttribute(unsigned(i)).getName());
-  return names;
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::H5Object* obj = open_object(file_, object, g, d);
+    std::vector<std::string> names;
+    for (int i = 0, n = obj->getNumAttrs(); i < n; ++i)
+      names.push_back(obj->openAttribute(unsigned(i)).getName());
+    return names;
+  } catch (const H5::Exception&) {
+    fail("cannot list the attributes of '" + object + "'");
+  }
 }
 
 std::vector<std::string> H5Reader::children(const std::string& group) const {
   if (!exists(group)) fail("missing group '" + group + "'");
-  H5::Group g = file_.openGroup(group);
-  std::vector<std::string> names;
-  for (hsize_t i = 0, n = g.getNumObjs(); i < n; ++i) names.push_back(g.getObjnameByIdx(i));
-  return names;
+  try {
+    if (group != "/" && file_.childObjType(group) != H5O_TYPE_GROUP)
+      fail("'" + group + "' is not a group");
+    H5::Group g = file_.openGroup(group);
+    std::vector<std::string> names;
+    for (hsize_t i = 0, n = g.getNumObjs(); i < n; ++i) names.push_back(g.getObjnameByIdx(i));
+    return names;
+  } catch (const H5::Exception&) {
+    fail("cannot list the members of '" + group + "'");
+  }
 }
 
 }  // namespace adl::io

@@ -12,10 +12,20 @@
 
 namespace adl::io {
 
+// The file is built in memory (HDF5's core driver, no backing store) and reaches the disk
+// only in commit(), through write_file_atomically: a full disk, an I/O error or a kill
+// leaves the previous file (or none), never a partial one under the final name, and HDF5
+// itself never meets a disk error. Every HDF5 error is a std::runtime_error naming the file
+// and the object.
 class H5Writer {
  public:
-  // Creates (truncates) the file; throws std::runtime_error naming the path on failure.
+  // Starts the file in memory; nothing is written to `path` until commit().
   explicit H5Writer(const std::string& path);
+  ~H5Writer();  // without commit(): discarded, the file on disk left as it was
+  H5Writer(const H5Writer&) = delete;
+  H5Writer& operator=(const H5Writer&) = delete;
+  // Writes the file atomically (temporary, checked write and close, rename); throws naming it.
+  void commit();
   // Creates the group (and parents) if missing.
   void group(const std::string& path);
   void dataset(const std::string& path, const std::vector<double>& data, const std::string& unit,
@@ -27,11 +37,17 @@ class H5Writer {
   // /provenance: version, command line, scene; /parameters: the whole table.
   void provenance(const Params& params, const std::string& command_line,
                   const std::string& scene = "");
+  // A dataset of strings (one per entry, variable length); an empty description: none.
+  void dataset_strings(const std::string& path, const std::vector<std::string>& data,
+                       const std::string& description);
   H5::H5File& file() { return file_; }
+  const std::string& path() const { return path_; }
 
  private:
+  [[noreturn]] void fail(const std::string& what) const;
   H5::H5File file_;
   std::string path_;
+  bool open_ = false;
 };
 
 // Reading back what H5Writer wrote; every failure is a std::runtime_error naming the file
@@ -40,7 +56,10 @@ class H5Reader {
  public:
   explicit H5Reader(const std::string& path);
   bool exists(const std::string& object_path) const;
+  // Refuses (naming it) a dataset whose extent needs more bytes than the file holds.
   std::vector<double> dataset(const std::string& path) const;
+  std::vector<std::string> dataset_strings(const std::string& path) const;
+  bool is_dataset(const std::string& path) const;
   double attribute_double(const std::string& object, const std::string& name) const;
   std::string attribute_string(const std::string& object, const std::string& name) const;
   bool has_attribute(const std::string& object, const std::string& name) const;
@@ -50,8 +69,10 @@ class H5Reader {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  hsize_t checked_extent(H5::DataSet& ds, const std::string& p) const;
   mutable H5::H5File file_;
   std::string path_;
+  unsigned long long file_bytes_ = 0;
 };
 
 }  // namespace adl::io

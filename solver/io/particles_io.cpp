@@ -1,9 +1,10 @@
 #include "solver/io/particles_io.hpp"
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "solver/io/atomic_file.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/sph/particle_table.hpp"
 
@@ -32,8 +33,7 @@ const Column kColumns[] = {
 
 void write_particles_csv(const std::string& path, const sph::ParticleTable& t, double t_tilde,
                          double t_yr, long step) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  std::ostringstream f;  // written atomically at the end
   f.precision(10);
   f << "# t_tilde=" << t_tilde << " t_yr=" << t_yr << " step=" << step << "\n";
   for (const Column& c : kColumns) f << c.name << ",";
@@ -44,7 +44,7 @@ void write_particles_csv(const std::string& path, const sph::ParticleTable& t, d
     for (const auto& [name, values] : t.extra) f << values[k] << ",";
     f << t.flag[k] << "," << t.id[k] << "\n";
   }
-  if (!f) throw std::runtime_error("error while writing '" + path + "'");
+  write_file_atomically(path, f.str());
 }
 
 void write_particles_h5(H5Writer& h5, const std::string& group, const sph::ParticleTable& t) {

@@ -45,6 +45,7 @@ void write_profiles_h5(const std::string& path, const std::string& solver,
     for (const auto& r : summary.rows) col.push_back(r[c]);
     h5.dataset("/summary/" + summary.columns[c], col, "1 (tilde units)", "summary column");
   }
+  h5.commit();
 }
 
 }  // namespace adl::io

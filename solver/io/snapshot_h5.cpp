@@ -1,16 +1,18 @@
 #include "solver/io/snapshot_h5.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
-
-#include <unistd.h>
 
 #include "solver/io/hdf5_file.hpp"
 
 namespace adl::io {
 
-namespace {
-void write_snapshot_to(const std::string& path, const Snapshot& snap) {
+// Atomic: H5Writer builds the file in memory and commit() writes it under a temporary name
+// in the same folder and renames it, so neither a full disk nor a run killed while writing
+// leaves a corrupt snapshot under the final name (the previous one stays).
+void write_snapshot(const std::string& path, const Snapshot& snap) {
   H5Writer h5(path);
   h5.provenance(snap.params, snap.command_line, snap.scene);
   h5.attribute("/provenance", "kind", std::string("snapshot"));
@@ -20,37 +22,41 @@ void write_snapshot_to(const std::string& path, const Snapshot& snap) {
   for (const auto& [name, value] : snap.state.scalars) h5.attribute("/state", name, value);
   for (const auto& [name, data] : snap.state.arrays)
     h5.dataset("/state/" + name, data, snap.state.units, "state array for an exact restart");
-  h5.group("/log");
-  for (size_t i = 0; i < snap.log.size(); ++i) {
-    char key[32];
-    std::snprintf(key, sizeof key, "%04zu", i);
-    char t[48];
-    std::snprintf(t, sizeof t, "t~=%.9g: ", snap.log[i].t_tilde);
-    h5.attribute("/log", key, std::string(t) + snap.log[i].text);
+  // The log as one dataset of strings (one attribute per entry made writing quadratic in
+  // its length); an empty log is no /log at all.
+  if (!snap.log.empty()) {
+    std::vector<std::string> entries;
+    entries.reserve(snap.log.size());
+    for (const auto& e : snap.log) {
+      char t[48];
+      std::snprintf(t, sizeof t, "t~=%.9g: ", e.t_tilde);
+      entries.push_back(std::string(t) + e.text);
+    }
+    h5.dataset_strings("/log", entries, "");  // "t~=<time>: <text>" (docs/file-format.md)
   }
+  h5.commit();
+}
+
+namespace {
+// "t~=<time>: <text>" (an entry without the prefix is kept whole, at t~ = 0).
+LogEntry parse_log_entry(const std::string& path, const std::string& where, const std::string& entry) {
+  const size_t colon = entry.find(": ");
+  if (entry.rfind("t~=", 0) != 0 || colon == std::string::npos) return {0.0, entry};
+  const std::string number = entry.substr(3, colon - 3);
+  char* end = nullptr;
+  const double t = std::strtod(number.c_str(), &end);
+  if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(t))
+    throw std::runtime_error("snapshot '" + path + "': " + where + " has a bad time '" + number + "'");
+  return {t, entry.substr(colon + 2)};
 }
 }  // namespace
-
-// Atomic: written under a temporary name in the same folder, then renamed, so a run
-// killed while writing never leaves a corrupt snapshot under the final name.
-void write_snapshot(const std::string& path, const Snapshot& snap) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  try {
-    write_snapshot_to(tmp, snap);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot move the snapshot into place as '" + path + "'");
-  }
-}
 
 Snapshot read_snapshot(const std::string& path) {
   H5Reader h5(path);
   if (!h5.exists("/state") || !h5.has_attribute("/state", "solver"))
     throw std::runtime_error("HDF5 file '" + path + "' is not an adlayer snapshot (no /state)");
+  if (h5.is_dataset("/state"))
+    throw std::runtime_error("HDF5 file '" + path + "' is not an adlayer snapshot (/state is not a group)");
   Snapshot s;
   s.state.solver = h5.attribute_string("/state", "solver");
   if (h5.has_attribute("/state", "units")) s.state.units = h5.attribute_string("/state", "units");
@@ -74,14 +80,15 @@ Snapshot read_snapshot(const std::string& path) {
   if (h5.has_attribute("/provenance", "scene")) s.scene = h5.attribute_string("/provenance", "scene");
   if (h5.has_attribute("/provenance", "command_line"))
     s.command_line = h5.attribute_string("/provenance", "command_line");
-  if (h5.exists("/log"))
-    for (const auto& key : h5.attribute_names("/log")) {
-      const std::string entry = h5.attribute_string("/log", key);
-      const size_t colon = entry.find(": ");
-      double t = 0;
-      if (entry.rfind("t~=", 0) == 0 && colon != std::string::npos) t = std::stod(entry.substr(3, colon - 3));
-      s.log.push_back({t, colon == std::string::npos ? entry : entry.substr(colon + 2)});
-    }
+  if (h5.is_dataset("/log")) {
+    const std::vector<std::string> entries = h5.dataset_strings("/log");
+    for (size_t i = 0; i < entries.size(); ++i)
+      s.log.push_back(parse_log_entry(path, "/log entry " + std::to_string(i), entries[i]));
+  } else if (h5.exists("/log")) {  // files before the dataset: one attribute per entry
+    for (const auto& key : h5.attribute_names("/log"))
+      s.log.push_back(parse_log_entry(path, "/log attribute '" + key + "'",
+                                      h5.attribute_string("/log", key)));
+  }
   return s;
 }
 

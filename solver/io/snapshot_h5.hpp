@@ -1,7 +1,8 @@
 #pragma once
 // Snapshots for exact restarts: /state/<array> datasets and /state scalar attributes
 // of a SolverState, the full parameter table (/parameters), provenance (version,
-// command line, scene) and the log of mid-run changes (/log, one attribute per entry).
+// command line, scene) and the log of mid-run changes (/log, a dataset of strings; files
+// before it held one attribute per entry, still read).
 // Layout in docs/file-format.md.
 #include <string>
 #include <utility>

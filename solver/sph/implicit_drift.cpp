@@ -336,9 +336,23 @@ bool ImplicitDrift::restore(const std::vector<double>& in) {
   factored_ = false;
   if (in.empty()) return true;
   if (in.size() < 5) return false;
+  for (double x : in)
+    if (!std::isfinite(x)) return false;
+  // sizes: whole numbers, small enough that the arithmetic below cannot overflow
+  auto whole = [](double x, double hi) { return x >= 0.0 && x <= hi && x == std::floor(x); };
+  if (!whole(in[0], double(in.size())) || !whole(in[1], double(in.size())) || !whole(in[4], 1e9))
+    return false;
   const size_t n = size_t(in[0]);
   const long w = long(in[1]);
-  if (w < 0 || in.size() != 5 + 2 * n + n * size_t(2 * w + 1)) return false;
+  if (n == 0 || in.size() != 5 + 2 * n + n * size_t(2 * w + 1)) return false;
+  // the band: row a's columns first..last within the matrix and within w of the diagonal
+  for (size_t a = 0; a < n; ++a) {
+    const double f = in[5 + a], l = in[5 + n + a];
+    if (!whole(f, double(n - 1)) || !whole(l, double(n - 1)) || f > double(a) || l < double(a) ||
+        double(a) - f > double(w) || l - double(a) > double(w))
+      return false;
+  }
+  if (!(in[3] >= 0.0)) return false;  // the factored dt
   n_ = n, w_ = int(w);
   first_.assign(in.begin() + 5, in.begin() + 5 + long(n));
   last_.assign(in.begin() + 5 + long(n), in.begin() + 5 + 2 * long(n));

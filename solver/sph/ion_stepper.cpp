@@ -40,14 +40,12 @@ void SphSolver::IonStepper::save_scalars(SolverState& st) const {
 
 // the fields checked as the implicit stepper checks them, kept as it would write them
 void SphSolver::IonStepper::restore(const SolverState& st) {
-  carried_history_ = st.scalar("implicit_history") != 0.0;
+  carried_history_ = st.flag("implicit_history");
   ImplicitDrift check;
   if (!check.restore(st.array("implicit_jacobian")))
-    throw std::runtime_error("sph snapshot: the array 'implicit_jacobian' is malformed");
+    st.refuse("implicit_jacobian", "is malformed (sizes, band bounds outside the matrix, or non-finite values)");
   carried_jacobian_ = check.saved();
-  const std::vector<double>& ids = st.array("implicit_ids");
-  carried_ids_.assign(ids.size(), 0);
-  for (size_t k = 0; k < ids.size(); ++k) carried_ids_[k] = long(ids[k]);
+  carried_ids_ = st.integer_array("implicit_ids", -1, 1L << 40);
 }
 
 std::string SphSolver::IonStepper::unlimited_drift_cause(const char* drift, const SphConfig& c,

@@ -142,12 +142,10 @@ void SphSolver::ImplicitStepper::save_scalars(SolverState& st) const {
 }
 
 void SphSolver::ImplicitStepper::restore(const SolverState& st) {
-  history_ = st.scalar("implicit_history") != 0.0;
+  history_ = st.flag("implicit_history");
   if (!implicit_.restore(st.array("implicit_jacobian")))
-    throw std::runtime_error("sph snapshot: the array 'implicit_jacobian' is malformed");
-  const std::vector<double>& ids = st.array("implicit_ids");
-  ids_.assign(ids.size(), 0);
-  for (size_t k = 0; k < ids.size(); ++k) ids_[k] = long(ids[k]);
+    st.refuse("implicit_jacobian", "is malformed (sizes, band bounds outside the matrix, or non-finite values)");
+  ids_ = st.integer_array("implicit_ids", -1, 1L << 40);
 }
 
 }  // namespace adl::sph

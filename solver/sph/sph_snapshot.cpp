@@ -78,45 +78,73 @@ void SphSolver::restore(const SolverState& st) {
     throw std::runtime_error("snapshot is of solver '" + st.solver + "', not 'sph'");
   if (st.scalar("particles") != double(cfg_.particles) || st.scalar("alpha0") != cfg_.alpha0)
     throw std::runtime_error("sph snapshot was made with sph_particles = " +
-                             std::to_string(long(st.scalar("particles"))) +
+                             std::to_string(st.scalar("particles")) +
                              " and another alpha0; set them to match");
-  for_each_array(n_, i_, [&](const char* key, std::vector<double>& v) { v = st.array(key); });
-  from_doubles(st.array("n_flag"), n_.flag);
-  from_doubles(st.array("n_id"), n_.id);
-  from_doubles(st.array("i_flag"), i_.flag);
-  from_doubles(st.array("i_id"), i_.id);
-  const size_t nn = n_.z.size(), ni = i_.z.size();
-  bool sizes_ok = n_.flag.size() == nn && n_.id.size() == nn && i_.flag.size() == ni && i_.id.size() == ni;
-  for_each_array(n_, i_, [&](const char* key, std::vector<double>& v) {
-    sizes_ok = sizes_ok && v.size() == (key[0] == 'n' ? nn : ni);
-    for (double x : v)
-      if (!std::isfinite(x)) sizes_ok = false;
+  // Everything is checked into locals first: a refused snapshot leaves the solver as it was.
+  Neutrals n = n_;
+  Ions i = i_;
+  for_each_array(n, i, [&](const char* key, std::vector<double>& v) { v = st.finite_array(key); });
+  const size_t nn = n.z.size(), ni = i.z.size();
+  for_each_array(n, i, [&](const char* key, std::vector<double>& v) {
+    const size_t want = key[0] == 'n' ? nn : ni;
+    if (v.size() != want)
+      st.refuse(key, "has " + std::to_string(v.size()) + " values, not " + std::to_string(want));
   });
-  if (!sizes_ok)
-    throw std::runtime_error("sph snapshot arrays have inconsistent sizes or non-finite values (corrupt file?)");
-  energy_->restore(st, n_);
-  const auto& bared = st.array("bared_events");
-  bared_.clear();
-  for (size_t k = 0; k + 4 <= bared.size(); k += 4)
-    bared_.push_back({bared[k], long(bared[k + 1]), long(bared[k + 2]), bared[k + 3]});
-  t_ = st.scalar("t_code");
-  dt_prev_ = st.scalar("dt_prev");
-  steps_ = long(st.scalar("steps"));
-  relax_steps_ = long(st.scalar("relax_steps"));
-  dt_first_ = st.scalar("dt_first");
-  rho_c_first_ = st.scalar("rho_c_first");
-  to_tilde_time_ = st.scalar("to_tilde_time");
-  escaped_ = long(st.scalar("escaped"));
-  entered_envelope_ = long(st.scalar("entered_envelope"));
-  escaped_flux_ = st.scalar("escaped_flux");
-  rho_floor_ = st.scalar("rho_floor");
-  terms_.velocity = st.scalar("term_velocity");
-  terms_.alfven_ion = st.scalar("term_alfven_ion");
-  terms_.sound = st.scalar("term_sound");
-  terms_.magnetosonic = st.scalar("term_magnetosonic");
-  terms_.diffusion = st.scalar("term_diffusion");
-  terms_.paper_mode = st.scalar("term_paper_mode") != 0.0;
-  stepper_->restore(st);  // the implicit drift's fields
+  constexpr long kMaxId = 1L << 40;
+  from_doubles(as_doubles(st.integer_array("n_flag", 0, 3, nn)), n.flag);
+  from_doubles(as_doubles(st.integer_array("n_id", -1, kMaxId, nn)), n.id);
+  from_doubles(as_doubles(st.integer_array("i_flag", 0, 3, ni)), i.flag);
+  from_doubles(as_doubles(st.integer_array("i_id", -1, kMaxId, ni)), i.id);
+  const auto& bared = st.finite_array("bared_events");
+  if (bared.size() % 4 != 0)
+    st.refuse("bared_events", "has " + std::to_string(bared.size()) +
+                                  " values, not a whole number of (t, step, id, z) events");
+  std::vector<BaredEvent> bared_events;
+  for (size_t k = 0; k + 4 <= bared.size(); k += 4) {
+    if (!is_integer_in(bared[k + 1], 0, kMaxRestoredCount) || !is_integer_in(bared[k + 2], -1, kMaxId))
+      st.refuse("bared_events", "event " + std::to_string(k / 4) + " has a step or id that is not a whole number in range");
+    bared_events.push_back({bared[k], long(bared[k + 1]), long(bared[k + 2]), bared[k + 3]});
+  }
+  const double t = st.real("t_code", 0.0, kMaxRestoredTime);
+  const double dt_prev = st.real("dt_prev", 0.0, kMaxRestoredTime);
+  const long steps = st.integer("steps", 0, kMaxRestoredCount);
+  const long relax_steps = st.integer("relax_steps", 0, kMaxRestoredCount);
+  const double dt_first = st.real("dt_first", 0.0, kMaxRestoredTime);
+  const double rho_c_first = st.real("rho_c_first", 0.0, kMaxRestoredReal);
+  const double to_tilde_time = st.real("to_tilde_time", 0.0, kMaxRestoredReal);
+  const long escaped = st.integer("escaped", 0, kMaxRestoredCount);
+  const long entered_envelope = st.integer("entered_envelope", 0, kMaxRestoredCount);
+  const double escaped_flux = st.real("escaped_flux", -kMaxRestoredReal, kMaxRestoredReal);
+  const double rho_floor = st.real("rho_floor", 0.0, kMaxRestoredReal);
+  auto term = [&](const char* key) {  // a time-step term may be infinite (no such limit)
+    const double x = st.scalar(key);
+    if (std::isnan(x)) st.refuse(key, "is NaN");
+    return x;
+  };
+  TimestepTerms terms = terms_;
+  terms.velocity = term("term_velocity");
+  terms.alfven_ion = term("term_alfven_ion");
+  terms.sound = term("term_sound");
+  terms.magnetosonic = term("term_magnetosonic");
+  terms.diffusion = term("term_diffusion");
+  terms.paper_mode = st.flag("term_paper_mode");
+  energy_->restore(st, n);  // checks its own arrays
+  stepper_->restore(st);    // the implicit drift's fields; checks them (band within the matrix)
+  n_ = std::move(n);
+  i_ = std::move(i);
+  bared_ = std::move(bared_events);
+  t_ = t;
+  dt_prev_ = dt_prev;
+  steps_ = steps;
+  relax_steps_ = relax_steps;
+  dt_first_ = dt_first;
+  rho_c_first_ = rho_c_first;
+  to_tilde_time_ = to_tilde_time;
+  escaped_ = escaped;
+  entered_envelope_ = entered_envelope;
+  escaped_flux_ = escaped_flux;
+  rho_floor_ = rho_floor;
+  terms_ = terms;
 }
 
 }  // namespace adl::sph

@@ -278,12 +278,16 @@ void EnergyEquation::save(const Neutrals& n, SolverState& st) const {
 
 void EnergyEquation::restore(const SolverState& st, Neutrals& n) {
   const size_t nn = n.z.size();
-  n.u = st.array("n_u");  // throws, naming it, for an isothermal snapshot
-  n.dudt = st.array("n_dudt");
-  acc_free_ = st.array("energy_acc_free");
-  const auto& es = st.array("energy_scalars");
-  if (n.u.size() != nn || n.dudt.size() != nn || acc_free_.size() != nn || es.size() != 2)
-    throw std::runtime_error("sph snapshot energy arrays have inconsistent sizes");
+  // throw, naming the array, for an isothermal snapshot, a wrong length or a non-finite value
+  const auto& u = st.finite_array("n_u", nn);
+  for (size_t k = 0; k < nn; ++k)
+    if (!(u[k] > 0.0)) st.refuse("n_u", "holds a non-positive internal energy at " + std::to_string(k));
+  const auto& dudt = st.finite_array("n_dudt", nn);
+  const auto& acc_free = st.finite_array("energy_acc_free", nn);
+  const auto& es = st.finite_array("energy_scalars", 2);
+  n.u = u;
+  n.dudt = dudt;
+  acc_free_ = acc_free;
   radiated_ = es[0], boundary_work_ = es[1];
 }
 
