@@ -225,6 +225,30 @@ TEST(HostileSnapshot, StateAsDatasetForgedExtentAndBadLogAreRefused) {
   fs::remove(path);
 }
 
+// Files before the log dataset held one attribute per entry under the group /log: still read.
+TEST(HostileSnapshot, OldAttributeLogIsStillRead) {
+  Params p;
+  p.set("fd_points", 100.0);
+  FdSolver s(FdConfig::from(p));
+  const std::string path = (dir() / "old_log.h5").string();
+  io::write_snapshot(path, {s.snapshot(), p, "", "test", {}});
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::Group g = f.createGroup("/log");
+    for (const char* e : {"t~=0.25: set alpha0 = 2", "t~=1.5: set ion_c = 3e-17"}) {
+      const std::string key = e[3] == '0' ? "0000" : "0001";
+      H5::StrType type(H5::PredType::C_S1, std::string(e).size());
+      g.createAttribute(key, type, H5::DataSpace()).write(type, std::string(e));
+    }
+  }
+  const io::Snapshot back = io::read_snapshot(path);
+  ASSERT_EQ(back.log.size(), 2u);
+  EXPECT_EQ(back.log[0].t_tilde, 0.25);
+  EXPECT_EQ(back.log[0].text, "set alpha0 = 2");
+  EXPECT_EQ(back.log[1].t_tilde, 1.5);
+  fs::remove(path);
+}
+
 // Byte flips and truncations of a real sph snapshot (with the Jacobian): either refused with a
 // runtime_error naming the file or (a flip in a value) restored; never a crash or another
 // exception.
