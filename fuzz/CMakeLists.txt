@@ -20,10 +20,24 @@ file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/core/*.cpp ${ADL_ROOT}/solve
 file(GLOB session CONFIGURE_DEPENDS ${ADL_ROOT}/app/session/*.cpp ${ADL_ROOT}/app/pictures/*.cpp
      ${ADL_ROOT}/render/*.cpp)
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-add_executable(fuzz_console fuzz_console.cpp ${core} ${session} ${ADL_ROOT}/app/cli.cpp)
+# The solvers and io once, for both targets.
+add_library(fuzz_core OBJECT ${core})
+target_include_directories(fuzz_core PUBLIC ${ADL_ROOT})
+target_compile_definitions(fuzz_core PUBLIC ADL_VERSION="fuzz")
+target_compile_options(fuzz_core PRIVATE -O1 -g ${flags})
+target_link_libraries(fuzz_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5)
+add_executable(fuzz_console fuzz_console.cpp $<TARGET_OBJECTS:fuzz_core> ${session} ${ADL_ROOT}/app/cli.cpp)
 target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
 target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz" GL_GLEXT_PROTOTYPES)
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_console PRIVATE ${flags})
 target_link_libraries(fuzz_console PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA
                       PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+
+# The snapshot reader and the solvers' restore on hostile files (issue 20).
+add_executable(fuzz_snapshot fuzz_snapshot.cpp $<TARGET_OBJECTS:fuzz_core>)
+target_include_directories(fuzz_snapshot PRIVATE ${ADL_ROOT})
+target_compile_definitions(fuzz_snapshot PRIVATE ADL_VERSION="fuzz")
+target_compile_options(fuzz_snapshot PRIVATE -O1 -g ${flags})
+target_link_options(fuzz_snapshot PRIVATE ${flags})
+target_link_libraries(fuzz_snapshot PRIVATE hdf5::hdf5_cpp hdf5::hdf5 Threads::Threads)

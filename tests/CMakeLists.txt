@@ -46,6 +46,13 @@ if(ADL_CLANGXX AND ADL_CLANG)
   set_tests_properties(FuzzConsole.Smoke PROPERTIES TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
+  # the snapshot reader and restore on mutated snapshots (seeds: small fd, grid, sph files)
+  add_test(NAME FuzzSnapshot.Smoke
+    COMMAND ${CMAKE_BINARY_DIR}/fuzz/fuzz_snapshot -runs=400 -max_total_time=40 -timeout=20
+            -rss_limit_mb=4096 ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot)
+  set_tests_properties(FuzzSnapshot.Smoke PROPERTIES TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus)
 else()
   message(STATUS "clang++ not found: the libFuzzer smoke test of the console is left out")
 endif()

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "solver/io/atomic_file.hpp"
@@ -124,15 +125,19 @@ void H5Writer::dataset_strings(const std::string& path, const std::vector<std::s
   const size_t slash = path.rfind('/');
   if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
   try {
-    std::vector<const char*> ptrs;
-    ptrs.reserve(data.size());
-    for (const auto& s : data) ptrs.push_back(s.c_str());
+    // fixed length (the longest entry), null-padded: read back without HDF5's global heap,
+    // which a corrupt file can make HDF5 read out of bounds (found by fuzz_snapshot)
+    size_t width = 1;
+    for (const auto& e : data) width = std::max(width, e.size());
+    std::vector<char> buffer(width * data.size(), '\0');
+    for (size_t k = 0; k < data.size(); ++k) std::copy(data[k].begin(), data[k].end(), &buffer[k * width]);
     hsize_t dims[1] = {data.size()};
     H5::DataSpace space(1, dims);
-    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    H5::StrType type(H5::PredType::C_S1, width);
+    type.setStrpad(H5T_STR_NULLPAD);
     type.setCset(H5T_CSET_UTF8);
     H5::DataSet ds = file_.createDataSet(path, type, space);
-    if (!data.empty()) ds.write(ptrs.data(), type);
+    if (!data.empty()) ds.write(buffer.data(), type);
   } catch (const H5::Exception& e) {
     fail("cannot write dataset '" + path + "' (" + h5_detail(e) + ")");
   }
@@ -262,18 +267,21 @@ std::vector<std::string> H5Reader::dataset_strings(const std::string& p) const {
     H5::DataSet ds = file_.openDataSet(p);
     if (ds.getTypeClass() != H5T_STRING) fail("dataset '" + p + "' is not text");
     H5::StrType stored = ds.getStrType();
-    if (!stored.isVariableStr()) fail("dataset '" + p + "' is not variable-length text");
-    const hsize_t n = checked_extent(ds, p);
-    std::vector<char*> ptrs(n, nullptr);
-    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-    type.setCset(stored.getCset());
+    if (stored.isVariableStr()) fail("dataset '" + p + "' is not fixed-length text");
+    const size_t width = stored.getSize();
+    const hsize_t n = checked_extent(ds, p);  // n * width <= the file's bytes
     std::vector<std::string> out;
     if (n) {
-      ds.read(ptrs.data(), type);
+      std::vector<char> buffer(size_t(n) * width);
+      H5::StrType type(H5::PredType::C_S1, width);
+      type.setStrpad(H5T_STR_NULLPAD);
+      type.setCset(stored.getCset());
+      ds.read(buffer.data(), type);
       out.reserve(n);
-      for (char* s : ptrs) out.emplace_back(s ? s : "");
-      H5::DataSpace space = ds.getSpace();
-      H5Dvlen_reclaim(type.getId(), space.getId(), H5P_DEFAULT, ptrs.data());
+      for (size_t k = 0; k < n; ++k) {
+        const char* e = &buffer[k * width];
+        out.emplace_back(e, std::find(e, e + width, '\0') - e);
+      }
     }
     return out;
   } catch (const H5::Exception&) {

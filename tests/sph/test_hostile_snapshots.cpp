@@ -214,9 +214,9 @@ TEST(HostileSnapshot, StateAsDatasetForgedExtentAndBadLogAreRefused) {
     io::write_snapshot(path, {s.snapshot(), p, "", "test", {{0.0, "ok"}}});
     H5::H5File f(path, H5F_ACC_RDWR);
     f.unlink("/log");
-    const char* entries[] = {"t~=0.5: fine", "t~=zz: forged"};
+    const char entries[2][16] = {"t~=0.5: fine", "t~=zz: forged"};
     hsize_t dims[1] = {2};
-    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    H5::StrType type(H5::PredType::C_S1, 16);
     f.createDataSet("/log", type, H5::DataSpace(1, dims)).write(entries, type);
   }
   const std::string log = refusal(path);
