@@ -46,13 +46,14 @@ if(ADL_CLANGXX AND ADL_CLANG)
   set_tests_properties(FuzzConsole.Smoke PROPERTIES TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
-  # the snapshot reader and restore on mutated snapshots (seeds: small fd, grid, sph files)
+  # the snapshot reader and restore on mutated snapshots (seeds: small fd, grid, sph files);
+  # a fixed seed and a fresh corpus each time: HDF5 itself crashes on some corrupt files
+  # (docs/testing.md), so a random walk could find one of those and make the test flaky
+  set(fz ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus)
   add_test(NAME FuzzSnapshot.Smoke
-    COMMAND ${CMAKE_BINARY_DIR}/fuzz/fuzz_snapshot -runs=400 -max_total_time=40 -timeout=20
-            -rss_limit_mb=4096 ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot)
+    COMMAND sh -c "rm -rf ${fz} && mkdir -p ${fz} && exec ${CMAKE_BINARY_DIR}/fuzz/fuzz_snapshot -seed=1 -runs=400 -max_total_time=40 -timeout=20 -rss_limit_mb=4096 ${fz} ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot")
   set_tests_properties(FuzzSnapshot.Smoke PROPERTIES TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
-  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus)
 else()
   message(STATUS "clang++ not found: the libFuzzer smoke test of the console is left out")
 endif()
