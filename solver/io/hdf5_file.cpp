@@ -125,16 +125,16 @@ void H5Writer::dataset_strings(const std::string& path, const std::vector<std::s
   const size_t slash = path.rfind('/');
   if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
   try {
-    // fixed length (the longest entry), null-padded: read back without HDF5's global heap,
+    // fixed length (the longest entry and its terminator): read back without HDF5's global heap,
     // which a corrupt file can make HDF5 read out of bounds (found by fuzz_snapshot)
     size_t width = 1;
-    for (const auto& e : data) width = std::max(width, e.size());
+    for (const auto& e : data) width = std::max(width, e.size() + 1);
     std::vector<char> buffer(width * data.size(), '\0');
     for (size_t k = 0; k < data.size(); ++k) std::copy(data[k].begin(), data[k].end(), &buffer[k * width]);
     hsize_t dims[1] = {data.size()};
     H5::DataSpace space(1, dims);
     H5::StrType type(H5::PredType::C_S1, width);
-    type.setStrpad(H5T_STR_NULLPAD);
+    type.setStrpad(H5T_STR_NULLTERM);
     type.setCset(H5T_CSET_UTF8);
     H5::DataSet ds = file_.createDataSet(path, type, space);
     if (!data.empty()) ds.write(buffer.data(), type);
@@ -274,7 +274,7 @@ std::vector<std::string> H5Reader::dataset_strings(const std::string& p) const {
     if (n) {
       std::vector<char> buffer(size_t(n) * width);
       H5::StrType type(H5::PredType::C_S1, width);
-      type.setStrpad(H5T_STR_NULLPAD);
+      type.setStrpad(stored.getStrpad());  // as stored, no conversion; cut at the first '\0'
       type.setCset(stored.getCset());
       ds.read(buffer.data(), type);
       out.reserve(n);

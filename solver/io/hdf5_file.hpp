@@ -37,7 +37,7 @@ class H5Writer {
   // /provenance: version, command line, scene; /parameters: the whole table.
   void provenance(const Params& params, const std::string& command_line,
                   const std::string& scene = "");
-  // A dataset of strings (fixed length: the longest, null-padded); an empty description: none.
+  // A dataset of strings (fixed length: the longest + 1, null-terminated); an empty description: none.
   void dataset_strings(const std::string& path, const std::vector<std::string>& data,
                        const std::string& description);
   H5::H5File& file() { return file_; }
