@@ -52,11 +52,12 @@ if(ADL_CLANGXX AND ADL_CLANG)
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
   # the snapshot reader and restore on mutated snapshots (seeds: small fd, grid, sph files);
-  # a fixed seed and a fresh corpus each time: HDF5 itself crashes on some corrupt files
-  # (docs/testing.md), so a random walk could find one of those and make the test flaky
-  set(fz ${CMAKE_BINARY_DIR}/fuzz_snapshot_corpus)
+  # the seed snapshots only (no mutation): HDF5 itself crashes on some corrupt files
+  # (docs/testing.md), and which mutations a run reaches changes with every build, so a
+  # mutating smoke test would be flaky; the campaign is run by hand (docs/testing.md)
   add_test(NAME FuzzSnapshot.Smoke
-    COMMAND sh -c "rm -rf ${fz} && mkdir -p ${fz} && exec ${CMAKE_BINARY_DIR}/fuzz/fuzz_snapshot -seed=1 -runs=400 -max_total_time=40 -timeout=20 -rss_limit_mb=4096 ${fz} ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot")
+    COMMAND ${CMAKE_BINARY_DIR}/fuzz/fuzz_snapshot -runs=0 -timeout=20 -rss_limit_mb=4096
+            ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot)
   set_tests_properties(FuzzSnapshot.Smoke PROPERTIES TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
 else()

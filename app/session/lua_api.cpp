@@ -404,8 +404,8 @@ struct LuaSession::Access {
       const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : 10;
       const std::string layout = lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : "profiles";
       const bool timed = !lua_isnoneornil(L, 4);
-      const double frame_dt = timed ? time_arg(L, 4, "movie_start") : 0.0;
-      if (timed && !(frame_dt > 0.0)) throw ScriptError("movie_start: the frame interval must be > 0");
+      const double frame_dt = timed ? time_arg(L, 4, "movie_start", "frame_dt") : 0.0;
+      if (timed) s.run().check_interval("movie_start: frame_dt", frame_dt, s.run().time());
       s.pictures_.movie_start(path, fps, layout);
       s.run().note("movie " + path + " started");
       if (timed)  // a frame every frame_dt of t~, until movie_stop()
