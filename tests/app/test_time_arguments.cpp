@@ -157,5 +157,6 @@ TEST(SnapshotTime, NonFiniteTimeIsRefusedOnRestore) {
   const fs::path b = scene("restore('s.h5')\nadvance_to(1)\n");
   const Result r = run("run " + b.string() + " --out " + out.string());
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_TRUE(mentions(r, "its time t~ = nan is not allowed")) << r.output;
+  // refused by the restore's own checks (the field named) before Run's check of the time
+  EXPECT_TRUE(mentions(r, "'t_tilde' is not finite")) << r.output;
 }
