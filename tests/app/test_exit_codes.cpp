@@ -10,8 +10,11 @@
 #include <string>
 
 #include "tests/run_binary.hpp"
+#include "tests/files.hpp"
 
 namespace fs = std::filesystem;
+
+using adl::testing::read_file;
 
 namespace {
 using Result = adl::testing::CommandResult;
@@ -26,12 +29,6 @@ fs::path scene(const std::string& name, const std::string& code) {
 }
 bool mentions(const Result& r, const std::string& text) {
   return r.output.find(text) != std::string::npos;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 }  // namespace
 
@@ -102,8 +99,8 @@ TEST(ThreadsAcrossRestart, SphResultsAreBitIdentical) {
   const Result rd = run("run " + d.string() + " --quiet --set sph_threads=2 --restart " +
                         (out / "s.h5").string() + " --out " + out.string());
   ASSERT_EQ(rd.code, 0) << rd.output;
-  const std::string direct = slurp(out / "direct.csv");
+  const std::string direct = read_file(out / "direct.csv");
   ASSERT_FALSE(direct.empty());
   for (const char* f : {"restarted.csv", "midrun.csv", "cli.csv"})  // byte for byte
-    EXPECT_TRUE(slurp(out / f) == direct) << f << " differs from direct.csv";
+    EXPECT_TRUE(read_file(out / f) == direct) << f << " differs from direct.csv";
 }

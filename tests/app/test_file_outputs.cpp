@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "tests/run_binary.hpp"
+#include "tests/files.hpp"
 
 namespace fs = std::filesystem;
 using adl::testing::run_adlayer;
@@ -27,17 +28,10 @@ using adl::testing::run_command;
 
 extern char** environ;
 
+using adl::testing::read_file;
+using adl::testing::temporaries_in;
+
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-int temporaries_in(const fs::path& d) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(d))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) ++n;
-  return n;
-}
 // adlayer ARGS under a file-size limit of `bytes` (sh's ulimit -f counts 512-byte blocks)
 adl::testing::CommandResult limited(size_t blocks, const std::string& args, const std::string& input = "") {
   const fs::path in = fs::temp_directory_path() / ("adlayer_stdin_" + adl::testing::test_tag());
@@ -96,22 +90,22 @@ TEST(FileOutputs, FailedWriteExitsNonZeroNamingTheFileAndKeepsTheOldOne) {
   const fs::path d = adl::testing::unique_temp_dir("fsize_fd");
   const std::string args = "fd --set fd_points=400 --times 0,1 --out " + d.string();
   ASSERT_EQ(run_adlayer(args).code, 0);
-  const std::string old_h5 = slurp(d / "fd.h5"), old_csv = slurp(d / "fd_t1.csv");
+  const std::string old_h5 = read_file(d / "fd.h5"), old_csv = read_file(d / "fd_t1.csv");
   // the CSVs fit, fd.h5 does not
   const size_t blocks = (std::max(fs::file_size(d / "fd_t1.csv"), fs::file_size(d / "fd_summary.csv")) + 511) / 512 + 1;
   ASSERT_LT(blocks * 512, fs::file_size(d / "fd.h5"));
   const auto r = limited(blocks, args + " --set alpha0=2");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("cannot write '" + (d / "fd.h5").string() + "'"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(d / "fd.h5"), old_h5);
-  EXPECT_NE(slurp(d / "fd_t1.csv"), old_csv);  // rewritten completely (alpha0 = 2)
+  EXPECT_EQ(read_file(d / "fd.h5"), old_h5);
+  EXPECT_NE(read_file(d / "fd_t1.csv"), old_csv);  // rewritten completely (alpha0 = 2)
   EXPECT_EQ(temporaries_in(d), 0);
   // a CSV too large: the old one stays, nothing else is left behind
   const auto small = limited(1, args);
   EXPECT_EQ(small.code, 1) << small.output;
   EXPECT_NE(small.output.find("fd_t0.csv"), std::string::npos) << small.output;
   EXPECT_EQ(temporaries_in(d), 0);
-  EXPECT_EQ(slurp(d / "fd.h5"), old_h5);
+  EXPECT_EQ(read_file(d / "fd.h5"), old_h5);
 }
 
 TEST(FileOutputs, ConsoleReportsAFailedSnapshotAndGoesOn) {

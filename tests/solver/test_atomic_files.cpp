@@ -21,22 +21,15 @@
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
 #include "solver/io/snapshot_h5.hpp"
+#include "tests/files.hpp"
 
 using namespace adl;
 namespace fs = std::filesystem;
 
-namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using adl::testing::read_file;
+using adl::testing::temporaries_in;
 
-int temporaries_in(const fs::path& d) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(d))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) ++n;
-  return n;
-}
+namespace {
 
 // Writers under test: each writes `path` with content depending on `version`.
 struct Writer {
@@ -77,7 +70,7 @@ void check_fill_levels(const Writer& w, const fs::path& d, const std::function<v
   unlimit();
   fs::remove(path);
   w.write(path, 1);
-  const std::string old_bytes = slurp(path);
+  const std::string old_bytes = read_file(path);
   // size of the new version, written elsewhere without a limit
   const std::string probe = (d / "probe.dat").string();
   w.write(probe, 2);
@@ -99,7 +92,7 @@ void check_fill_levels(const Writer& w, const fs::path& d, const std::function<v
     if (threw) {
       ++*failures;
       EXPECT_NE(message.find(path), std::string::npos) << message;
-      EXPECT_EQ(slurp(path), old_bytes) << w.name << ": the old file changed after a failure at " << level;
+      EXPECT_EQ(read_file(path), old_bytes) << w.name << ": the old file changed after a failure at " << level;
       if (exact) {
         EXPECT_LT(level, full) << w.name << " failed with room for it: " << message;
       }
