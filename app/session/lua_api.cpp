@@ -1,477 +1,286 @@
-#include "app/session/lua_session.hpp"
-
-#include <lua.hpp>
+#include "app/session/lua_access.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 
-#include "app/cli.hpp"
-#include "solver/io/csv.hpp"
 #include "solver/core/norms.hpp"
 
 namespace adl::app {
 
-namespace {
-// A Lua-side failure carried through C++ frames as an exception (never longjmp through them).
-struct ScriptError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-}  // namespace
+int LuaSession::Access::get(lua_State* L) {
+  return guarded(L, [&] {
+    const std::string name = string_arg(L, 1, "get", "parameter name");
+    const ParamSpec* spec = find_param(name);
+    if (!spec) self(L).run().params().real(name);  // throws the unknown-name message
+    push_value(L, self(L).run().params(), *spec);
+    return 1;
+  });
+}
 
-struct LuaSession::Access {
-  static LuaSession& self(lua_State* L) {
-    return *static_cast<LuaSession*>(lua_touserdata(L, lua_upvalueindex(1)));
-  }
-  static std::string string_arg(lua_State* L, int i, const char* fn, const char* what) {
-    if (lua_type(L, i) != LUA_TSTRING)
-      throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) + " (" + what +
-                        ") must be a string");
-    return lua_tostring(L, i);
-  }
-  // A time argument: a t~ number or a string with 'yr'; NaN, infinite and negative times
-  // are refused naming the function and the argument (docs/scripting.md, "Time arguments").
-  static double time_arg(lua_State* L, int i, const char* fn, const char* arg) {
-    const std::string what = std::string(fn) + ": " + arg;
-    if (lua_type(L, i) == LUA_TNUMBER) {
-      const double t = lua_tonumber(L, i);
-      try {
-        Run::check_time_value(what, t);
-      } catch (const std::exception& e) {
-        throw ScriptError(e.what());
+int LuaSession::Access::set(lua_State* L) {
+  return guarded(L, [&] {
+    LuaSession& s = self(L);
+    const std::string name = string_arg(L, 1, "set", "parameter name");
+    std::string value;
+    switch (lua_type(L, 2)) {
+      case LUA_TNUMBER: {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.15g", lua_tonumber(L, 2));
+        value = buf;
+        break;
       }
-      return t;
+      case LUA_TBOOLEAN: value = lua_toboolean(L, 2) ? "true" : "false"; break;
+      case LUA_TSTRING: value = lua_tostring(L, 2); break;
+      default: throw ScriptError("set: value for '" + name + "' must be a number, boolean or string");
     }
-    if (lua_type(L, i) == LUA_TSTRING) {
-      try {
-        return parse_time(lua_tostring(L, i), self(L).run().clock_units(), what);
-      } catch (const std::exception& e) {
-        throw ScriptError(e.what());
+    for (const auto& locked : s.locked_)
+      if (locked == name) {
+        s.run().note("kept --set " + name + " from the command line (scene asked for " + value + ")");
+        return 0;
       }
-    }
-    throw ScriptError(std::string(fn) + ": argument " + std::to_string(i) + " (" + arg +
-                      ") must be a time (t~ number or a string such as '5.65e4yr')");
-  }
-  static void check_time(lua_State* L, double t) {
-    if (t > self(L).t_max_)
-      throw ScriptError("advancing to t~ = " + std::to_string(t) + " is beyond this session's limit of " +
-                        std::to_string(self(L).t_max_));
-  }
-  static void no_files(lua_State* L, const char* fn) {
-    if (self(L).sandbox_) throw ScriptError(std::string(fn) + " is disabled in the sandbox");
-  }
-  static void push_value(lua_State* L, const Params& p, const ParamSpec& spec) {
-    switch (spec.kind) {
-      case ParamKind::Boolean: lua_pushboolean(L, p.boolean(spec.name)); break;
-      case ParamKind::Choice: lua_pushstring(L, p.choice(spec.name).c_str()); break;
-      case ParamKind::Integer: lua_pushinteger(L, p.integer(spec.name)); break;
-      default: lua_pushnumber(L, p.real(spec.name));
-    }
-  }
-  static void push_array(lua_State* L, const std::vector<double>& v) {
-    lua_createtable(L, int(v.size()), 0);
-    for (size_t i = 0; i < v.size(); ++i) {
-      lua_pushnumber(L, v[i]);
-      lua_rawseti(L, -2, lua_Integer(i + 1));
-    }
-  }
-  // Calls a Lua function kept in the registry; a Lua error becomes a ScriptError.
-  static bool call_ref(lua_State* L, int ref, int nresults) {
-    lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
-    if (lua_pcall(L, 0, nresults, 0) != LUA_OK) {
-      std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in callback";
-      lua_pop(L, 1);
-      throw ScriptError(msg);
-    }
-    return true;
-  }
+    s.run().set(name, value);
+    return 0;
+  });
+}
 
-  // Runs body; a C++ exception becomes a Lua error raised after every C++ object is gone.
-  template <class Body>
-  static int guarded(lua_State* L, Body&& body) {
-    {
-      try {
-        return body();
-      } catch (const std::exception& e) {
-        lua_pushstring(L, e.what());
-      }
+int LuaSession::Access::params(lua_State* L) {
+  return guarded(L, [&] {
+    lua_newtable(L);
+    for (const auto& spec : param_table()) {
+      push_value(L, self(L).run().params(), spec);
+      lua_setfield(L, -2, spec.name.c_str());
     }
-    return lua_error(L);
-  }
+    return 1;
+  });
+}
 
-  static int get(lua_State* L) {
-    return guarded(L, [&] {
-      const std::string name = string_arg(L, 1, "get", "parameter name");
-      const ParamSpec* spec = find_param(name);
-      if (!spec) self(L).run().params().real(name);  // throws the unknown-name message
-      push_value(L, self(L).run().params(), *spec);
-      return 1;
-    });
-  }
-  static int set(lua_State* L) {
-    return guarded(L, [&] {
-      LuaSession& s = self(L);
-      const std::string name = string_arg(L, 1, "set", "parameter name");
-      std::string value;
-      switch (lua_type(L, 2)) {
-        case LUA_TNUMBER: {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, "%.15g", lua_tonumber(L, 2));
-          value = buf;
-          break;
-        }
-        case LUA_TBOOLEAN: value = lua_toboolean(L, 2) ? "true" : "false"; break;
-        case LUA_TSTRING: value = lua_tostring(L, 2); break;
-        default: throw ScriptError("set: value for '" + name + "' must be a number, boolean or string");
+int LuaSession::Access::changed(lua_State* L) {
+  return guarded(L, [&] {
+    lua_newtable(L);
+    for (const auto& [name, value] : self(L).run().params().changed()) {
+      lua_pushstring(L, value.c_str());
+      lua_setfield(L, -2, name.c_str());
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::solver(lua_State* L) {
+  return guarded(L, [&] {
+    self(L).run().use_solver(string_arg(L, 1, "solver", "solver name"));
+    return 0;
+  });
+}
+
+int LuaSession::Access::solvers(lua_State* L) {
+  return guarded(L, [&] {
+    lua_newtable(L);
+    int i = 1;
+    for (const auto& n : solver_names()) {
+      lua_pushstring(L, n.c_str());
+      lua_rawseti(L, -2, i++);
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::reference(lua_State* L) {
+  return guarded(L, [&] {
+    self(L).run().add_reference(string_arg(L, 1, "reference", "solver name"));
+    return 0;
+  });
+}
+
+int LuaSession::Access::time(lua_State* L) {
+  return guarded(L, [&] {
+    lua_pushnumber(L, self(L).run().time());
+    return 1;
+  });
+}
+
+int LuaSession::Access::time_yr(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    lua_pushnumber(L, r.time() * r.clock_units().time / si::yr);
+    return 1;
+  });
+}
+
+int LuaSession::Access::advance(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    const double dt = time_arg(L, 1, "advance", "dt");
+    check_time(L, r.time() + dt);
+    r.advance_to(r.time() + dt);
+    return 0;
+  });
+}
+
+int LuaSession::Access::advance_to(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    const double t = time_arg(L, 1, "advance_to", "t");
+    check_time(L, t);
+    r.advance_to(t);
+    return 0;
+  });
+}
+
+int LuaSession::Access::advance_until(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    if (lua_type(L, 1) != LUA_TFUNCTION) throw ScriptError("advance_until: argument 1 must be a function");
+    const double t_max = time_arg(L, 2, "advance_until", "t_max");
+    const double check = time_arg(L, 3, "advance_until", "check_every");
+    r.check_interval("advance_until: check_every", check, t_max);
+    check_time(L, t_max);
+    lua_pushvalue(L, 1);
+    const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    bool held = false;
+    try {
+      while (true) {
+        call_ref(L, ref, 1);
+        held = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+        if (held || r.time() >= t_max) break;
+        r.advance_to(std::min(t_max, r.time() + check));
       }
-      for (const auto& locked : s.locked_)
-        if (locked == name) {
-          s.run().note("kept --set " + name + " from the command line (scene asked for " + value + ")");
-          return 0;
-        }
-      s.run().set(name, value);
-      return 0;
-    });
-  }
-  static int params(lua_State* L) {
-    return guarded(L, [&] {
-      lua_newtable(L);
-      for (const auto& spec : param_table()) {
-        push_value(L, self(L).run().params(), spec);
-        lua_setfield(L, -2, spec.name.c_str());
-      }
-      return 1;
-    });
-  }
-  static int changed(lua_State* L) {
-    return guarded(L, [&] {
-      lua_newtable(L);
-      for (const auto& [name, value] : self(L).run().params().changed()) {
-        lua_pushstring(L, value.c_str());
-        lua_setfield(L, -2, name.c_str());
-      }
-      return 1;
-    });
-  }
-  static int solver(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).run().use_solver(string_arg(L, 1, "solver", "solver name"));
-      return 0;
-    });
-  }
-  static int solvers(lua_State* L) {
-    return guarded(L, [&] {
-      lua_newtable(L);
-      int i = 1;
-      for (const auto& n : solver_names()) {
-        lua_pushstring(L, n.c_str());
-        lua_rawseti(L, -2, i++);
-      }
-      return 1;
-    });
-  }
-  static int reference(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).run().add_reference(string_arg(L, 1, "reference", "solver name"));
-      return 0;
-    });
-  }
-  static int time(lua_State* L) {
-    return guarded(L, [&] {
-      lua_pushnumber(L, self(L).run().time());
-      return 1;
-    });
-  }
-  static int time_yr(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      lua_pushnumber(L, r.time() * r.clock_units().time / si::yr);
-      return 1;
-    });
-  }
-  static int advance(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      const double dt = time_arg(L, 1, "advance", "dt");
-      check_time(L, r.time() + dt);
-      r.advance_to(r.time() + dt);
-      return 0;
-    });
-  }
-  static int advance_to(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      const double t = time_arg(L, 1, "advance_to", "t");
-      check_time(L, t);
-      r.advance_to(t);
-      return 0;
-    });
-  }
-  static int advance_until(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      if (lua_type(L, 1) != LUA_TFUNCTION) throw ScriptError("advance_until: argument 1 must be a function");
-      const double t_max = time_arg(L, 2, "advance_until", "t_max");
-      const double check = time_arg(L, 3, "advance_until", "check_every");
-      r.check_interval("advance_until: check_every", check, t_max);
-      check_time(L, t_max);
-      lua_pushvalue(L, 1);
-      const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
-      bool held = false;
-      try {
-        while (true) {
-          call_ref(L, ref, 1);
-          held = lua_toboolean(L, -1);
-          lua_pop(L, 1);
-          if (held || r.time() >= t_max) break;
-          r.advance_to(std::min(t_max, r.time() + check));
-        }
-      } catch (...) {
-        luaL_unref(L, LUA_REGISTRYINDEX, ref);
-        throw;
-      }
+    } catch (...) {
       luaL_unref(L, LUA_REGISTRYINDEX, ref);
-      lua_pushboolean(L, held);
-      return 1;
-    });
-  }
-  static int every(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      const double interval = time_arg(L, 1, "every", "interval");
-      if (lua_type(L, 2) != LUA_TFUNCTION) throw ScriptError("every: argument 2 must be a function");
-      lua_pushvalue(L, 2);
-      const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
-      const int id = r.every(interval, [L, ref] { call_ref(L, ref, 0); });
-      lua_pushinteger(L, id);
-      return 1;
-    });
-  }
-  static int cancel(lua_State* L) {
-    return guarded(L, [&] {
-      if (lua_type(L, 1) != LUA_TNUMBER) throw ScriptError("cancel: argument 1 must be an id from every()");
-      self(L).run().cancel(int(lua_tointeger(L, 1)));
-      return 0;
-    });
-  }
-  static int cancel_all(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).run().cancel_all();
-      self(L).movie_callback_ = -1;
-      return 0;
-    });
-  }
-  static int profile(lua_State* L) {
-    return guarded(L, [&] {
-      const Profile p = self(L).run().solver().profile();
-      lua_newtable(L);
-      lua_pushnumber(L, p.t_tilde);
-      lua_setfield(L, -2, "t");
-      const std::pair<const char*, const std::vector<double>*> fields[] = {
-          {"z", &p.z}, {"sigma", &p.sigma}, {"rho", &p.rho}, {"B", &p.B}, {"vd", &p.vd}, {"v", &p.v}};
-      for (const auto& [name, data] : fields) {
-        push_array(L, *data);
-        lua_setfield(L, -2, name);
-      }
-      return 1;
-    });
-  }
-  static int diagnostics(lua_State* L) {
-    return guarded(L, [&] {
-      const Diagnostics d = self(L).run().solver().diagnostics();
-      lua_newtable(L);
-      lua_pushinteger(L, d.steps);
-      lua_setfield(L, -2, "steps");
-      lua_pushnumber(L, d.dt);
-      lua_setfield(L, -2, "dt");
-      lua_pushstring(L, d.limiter.c_str());
-      lua_setfield(L, -2, "limiter");
-      for (const auto& [k, v] : d.values) {
-        lua_pushnumber(L, v);
-        lua_setfield(L, -2, k.c_str());
-      }
-      return 1;
-    });
-  }
-  static int error_norms(lua_State* L) {
-    return guarded(L, [&] {
-      Run& r = self(L).run();
-      const std::string field = string_arg(L, 1, "error_norms", "field name");
-      NormWindow w;
-      if (lua_type(L, 2) == LUA_TNUMBER) w.z_max = lua_tonumber(L, 2);
-      const auto refs = r.references();
-      if (refs.empty()) throw ScriptError("error_norms: no reference solver; call reference(\"fd\") first");
-      const Profile a = r.solver().profile(), b = refs.front()->profile();
-      const std::vector<double> Profile::*member = nullptr;
-      if (field == "B") member = &Profile::B;
-      else if (field == "rho") member = &Profile::rho;
-      else if (field == "vd") member = &Profile::vd, w.parity = Parity::Antisymmetric;
-      else throw ScriptError("error_norms: field '" + field + "' unknown; allowed are 'B', 'rho', 'vd'");
-      const ErrorNorms n = adl::error_norms(a.z, a.*member, b.z, b.*member, w);
-      lua_newtable(L);
-      const std::pair<const char*, double> out[] = {
-          {"L1", n.L1}, {"L2", n.L2}, {"Linf", n.Linf}, {"L1_rel", n.L1_rel}, {"L2_rel", n.L2_rel}};
-      for (const auto& [k, v] : out) {
-        lua_pushnumber(L, v);
-        lua_setfield(L, -2, k);
-      }
-      return 1;
-    });
-  }
-  static int write_profile(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "write_profile");
-      LuaSession& s = self(L);
-      Solver& sv = s.run().solver();
-      std::string name = lua_type(L, 1) == LUA_TSTRING
-                             ? lua_tostring(L, 1)
-                             : sv.name() + "_t" + io::time_label(sv.time()) + ".csv";
-      const std::string path = s.output_path(name);
-      io::write_profile_csv(path, sv.profile(), s.run().params().tilde_units());
-      lua_pushstring(L, path.c_str());
-      return 1;
-    });
-  }
-  static int snapshot(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "snapshot");
-      LuaSession& s = self(L);
-      const std::string path = s.output_path(string_arg(L, 1, "snapshot", "file name"));
-      s.run().save_snapshot(path);
-      s.run().note("snapshot " + path);
-      lua_pushstring(L, path.c_str());
-      return 1;
-    });
-  }
-  static int restore(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "restore");
-      LuaSession& s = self(L);
-      std::string path = string_arg(L, 1, "restore", "file name");
-      if (!std::filesystem::exists(path)) path = s.output_path(path);
-      s.run().load_snapshot(path);
-      return 0;
-    });
-  }
-  static int frame(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "frame");
-      LuaSession& s = self(L);
-      Solver& sv = s.run().solver();
-      const std::string name = lua_type(L, 1) == LUA_TSTRING
-                                   ? lua_tostring(L, 1)
-                                   : sv.name() + "_t" + io::time_label(sv.time()) + ".png";
-      const std::string layout = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "profiles";
-      const std::string path = s.output_path(name);
-      s.pictures_.frame(s.run(), path, layout);
-      lua_pushstring(L, path.c_str());
-      return 1;
-    });
-  }
-  static int frame_size(lua_State* L) {
-    return guarded(L, [&] {
-      if (lua_type(L, 1) != LUA_TNUMBER || lua_type(L, 2) != LUA_TNUMBER)
-        throw ScriptError("frame_size: width and height must be numbers");
-      // checked as numbers: a cast to int first would turn 2^40 into 0 and 100.5 into 0
-      const double w = lua_tonumber(L, 1), h = lua_tonumber(L, 2);
-      if (!(w >= 16 && w <= 8192 && h >= 16 && h <= 8192) || w != std::floor(w) || h != std::floor(h)) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "frame_size: %.17g x %.17g is not allowed; width and height are whole "
-                      "numbers of pixels in [16, 8192]", w, h);
-        throw ScriptError(buf);
-      }
-      self(L).pictures_.set_size(int(w), int(h));
-      return 0;
-    });
-  }
-  static int frame_units(lua_State* L) {
-    return guarded(L, [&] {
-      const std::string u = string_arg(L, 1, "frame_units", "'tilde' or 'physical'");
-      if (u != "tilde" && u != "physical")
-        throw ScriptError("frame_units: '" + u + "' is not allowed; allowed are 'tilde', 'physical'");
-      self(L).pictures_.set_physical_units(u == "physical");
-      return 0;
-    });
-  }
-  static int movie_start(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "movie_start");
-      LuaSession& s = self(L);
-      const std::string path = s.output_path(string_arg(L, 1, "movie_start", "file name"));
-      const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : 10;
-      const std::string layout = lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : "profiles";
-      const bool timed = !lua_isnoneornil(L, 4);
-      const double frame_dt = timed ? time_arg(L, 4, "movie_start", "frame_dt") : 0.0;
-      if (timed) s.run().check_interval("movie_start: frame_dt", frame_dt, s.run().time());
-      s.pictures_.movie_start(path, fps, layout);
-      s.run().note("movie " + path + " started");
-      if (timed)  // a frame every frame_dt of t~, until movie_stop()
-        s.movie_callback_ = s.run().every(frame_dt, [&s] { s.pictures_.movie_frame(s.run()); });
-      return 0;
-    });
-  }
-  static int paper_figure(lua_State* L) {
-    return guarded(L, [&] {
-      no_files(L, "paper_figure");
-      LuaSession& s = self(L);
-      if (lua_type(L, 1) != LUA_TNUMBER) throw ScriptError("paper_figure: argument 1 must be 1 or 2");
-      const std::string path = s.output_path(string_arg(L, 2, "paper_figure", "file name"));
-      s.pictures_.paper_figure(int(lua_tointeger(L, 1)), s.run(), path);
-      lua_pushstring(L, path.c_str());
-      return 1;
-    });
-  }
-  static int movie_frame(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).pictures_.movie_frame(self(L).run());
-      return 0;
-    });
-  }
-  static int movie_stop(lua_State* L) {
-    return guarded(L, [&] {
-      LuaSession& s = self(L);
-      if (s.movie_callback_ >= 0) s.run().cancel(s.movie_callback_);
-      s.movie_callback_ = -1;
-      lua_pushinteger(L, s.pictures_.movie_stop());
-      return 1;
-    });
-  }
-  static int log(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).run().note(string_arg(L, 1, "log", "text"));
-      return 0;
-    });
-  }
-  static int history(lua_State* L) {
-    return guarded(L, [&] {
-      lua_newtable(L);
-      int i = 1;
-      for (const auto& e : self(L).run().log()) {
-        char t[48];
-        std::snprintf(t, sizeof t, "t~=%.6g: ", e.t_tilde);
-        lua_pushstring(L, (t + e.text).c_str());
-        lua_rawseti(L, -2, i++);
-      }
-      return 1;
-    });
-  }
-  static int console(lua_State* L) {
-    return guarded(L, [&] {
-      self(L).console_requested_ = true;
-      return 0;
-    });
-  }
-  static int help(lua_State* L) {
-    return guarded(L, [&] {
-      for (const auto& f : api_functions()) std::printf("  %-40s %s\n", f.signature, f.doc);
-      std::printf("  parameters: params() or 'adlayer params'\n");
-      return 0;
-    });
-  }
-};
+      throw;
+    }
+    luaL_unref(L, LUA_REGISTRYINDEX, ref);
+    lua_pushboolean(L, held);
+    return 1;
+  });
+}
+
+int LuaSession::Access::every(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    const double interval = time_arg(L, 1, "every", "interval");
+    if (lua_type(L, 2) != LUA_TFUNCTION) throw ScriptError("every: argument 2 must be a function");
+    lua_pushvalue(L, 2);
+    const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    const int id = r.every(interval, [L, ref] { call_ref(L, ref, 0); });
+    lua_pushinteger(L, id);
+    return 1;
+  });
+}
+
+int LuaSession::Access::cancel(lua_State* L) {
+  return guarded(L, [&] {
+    if (lua_type(L, 1) != LUA_TNUMBER) throw ScriptError("cancel: argument 1 must be an id from every()");
+    self(L).run().cancel(int(lua_tointeger(L, 1)));
+    return 0;
+  });
+}
+
+int LuaSession::Access::cancel_all(lua_State* L) {
+  return guarded(L, [&] {
+    self(L).run().cancel_all();
+    self(L).movie_callback_ = -1;
+    return 0;
+  });
+}
+
+int LuaSession::Access::profile(lua_State* L) {
+  return guarded(L, [&] {
+    const Profile p = self(L).run().solver().profile();
+    lua_newtable(L);
+    lua_pushnumber(L, p.t_tilde);
+    lua_setfield(L, -2, "t");
+    const std::pair<const char*, const std::vector<double>*> fields[] = {
+        {"z", &p.z}, {"sigma", &p.sigma}, {"rho", &p.rho}, {"B", &p.B}, {"vd", &p.vd}, {"v", &p.v}};
+    for (const auto& [name, data] : fields) {
+      push_array(L, *data);
+      lua_setfield(L, -2, name);
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::diagnostics(lua_State* L) {
+  return guarded(L, [&] {
+    const Diagnostics d = self(L).run().solver().diagnostics();
+    lua_newtable(L);
+    lua_pushinteger(L, d.steps);
+    lua_setfield(L, -2, "steps");
+    lua_pushnumber(L, d.dt);
+    lua_setfield(L, -2, "dt");
+    lua_pushstring(L, d.limiter.c_str());
+    lua_setfield(L, -2, "limiter");
+    for (const auto& [k, v] : d.values) {
+      lua_pushnumber(L, v);
+      lua_setfield(L, -2, k.c_str());
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::error_norms(lua_State* L) {
+  return guarded(L, [&] {
+    Run& r = self(L).run();
+    const std::string field = string_arg(L, 1, "error_norms", "field name");
+    NormWindow w;
+    if (lua_type(L, 2) == LUA_TNUMBER) w.z_max = lua_tonumber(L, 2);
+    const auto refs = r.references();
+    if (refs.empty()) throw ScriptError("error_norms: no reference solver; call reference(\"fd\") first");
+    const Profile a = r.solver().profile(), b = refs.front()->profile();
+    const std::vector<double> Profile::*member = nullptr;
+    if (field == "B") member = &Profile::B;
+    else if (field == "rho") member = &Profile::rho;
+    else if (field == "vd") member = &Profile::vd, w.parity = Parity::Antisymmetric;
+    else throw ScriptError("error_norms: field '" + field + "' unknown; allowed are 'B', 'rho', 'vd'");
+    const ErrorNorms n = adl::error_norms(a.z, a.*member, b.z, b.*member, w);
+    lua_newtable(L);
+    const std::pair<const char*, double> out[] = {
+        {"L1", n.L1}, {"L2", n.L2}, {"Linf", n.Linf}, {"L1_rel", n.L1_rel}, {"L2_rel", n.L2_rel}};
+    for (const auto& [k, v] : out) {
+      lua_pushnumber(L, v);
+      lua_setfield(L, -2, k);
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::log(lua_State* L) {
+  return guarded(L, [&] {
+    self(L).run().note(string_arg(L, 1, "log", "text"));
+    return 0;
+  });
+}
+
+int LuaSession::Access::history(lua_State* L) {
+  return guarded(L, [&] {
+    lua_newtable(L);
+    int i = 1;
+    for (const auto& e : self(L).run().log()) {
+      char t[48];
+      std::snprintf(t, sizeof t, "t~=%.6g: ", e.t_tilde);
+      lua_pushstring(L, (t + e.text).c_str());
+      lua_rawseti(L, -2, i++);
+    }
+    return 1;
+  });
+}
+
+int LuaSession::Access::console(lua_State* L) {
+  return guarded(L, [&] {
+    self(L).console_requested_ = true;
+    return 0;
+  });
+}
+
+int LuaSession::Access::help(lua_State* L) {
+  return guarded(L, [&] {
+    for (const auto& f : api_functions()) std::printf("  %-40s %s\n", f.signature, f.doc);
+    std::printf("  parameters: params() or 'adlayer params'\n");
+    return 0;
+  });
+}
 
 const std::vector<ApiFunction>& api_functions() {
   using A = LuaSession::Access;
