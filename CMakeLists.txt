@@ -30,7 +30,7 @@ file(GLOB ADL_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/solver/physics/*.cpp
      ${CMAKE_SOURCE_DIR}/solver/io/*.cpp ${CMAKE_SOURCE_DIR}/solver/fd/*.cpp
      # every module's section of the one parameter table
-     ${CMAKE_SOURCE_DIR}/solver/sph/params.cpp ${CMAKE_SOURCE_DIR}/solver/grid/params.cpp)
+     ${CMAKE_SOURCE_DIR}/solver/*/params.cpp)
 list(FILTER ADL_CORE_SOURCES EXCLUDE REGEX "/atomic_file\\.cpp$")
 # adl_files: write to a temporary, commit by rename (every writer: solver/io and render/)
 add_library(adl_files STATIC ${CMAKE_SOURCE_DIR}/solver/io/atomic_file.cpp)
@@ -41,7 +41,11 @@ target_link_libraries(adl_core PUBLIC adl_files hdf5::hdf5_cpp hdf5::hdf5)
 target_compile_definitions(adl_core PUBLIC ADL_VERSION="${PROJECT_VERSION}")
 add_library(adl_solver INTERFACE)
 target_link_libraries(adl_solver INTERFACE adl_core)
-foreach(module sph grid)
+# FFTW3 (the 2D layer's periodic self-gravity, solver/sph2d/) and Eigen (the linear theory's
+# eigenproblem, solver/linear/; the 2D implicit drift's sparse solve)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+foreach(module sph grid sph2d linear)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/${module}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "/params\\.cpp$")  # in adl_core
   if(sources)
@@ -54,14 +58,30 @@ foreach(module sph grid)
   endif()
 endforeach()
 
+function(adl_module_link module)
+  get_target_property(type adl_${module} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_link_libraries(adl_${module} INTERFACE ${ARGN})
+  else()
+    target_link_libraries(adl_${module} PUBLIC ${ARGN})
+  endif()
+endfunction()
+adl_module_link(sph2d PkgConfig::FFTW3 Eigen3::Eigen)
+adl_module_link(linear Eigen3::Eigen)
+
 # OpenMP on the SPH's per-particle (gather) loops; each particle's sum keeps its order, so
 # results are bit-identical for any thread count (parameter sph_threads, default 1).
 option(ADL_OPENMP "OpenMP on the SPH particle loops" ON)
-if(ADL_OPENMP AND TARGET adl_sph)
+if(ADL_OPENMP)
   find_package(OpenMP COMPONENTS CXX)
   if(OpenMP_CXX_FOUND)
-    target_link_libraries(adl_sph PUBLIC OpenMP::OpenMP_CXX)
-    target_compile_definitions(adl_sph PUBLIC ADL_HAVE_OPENMP)
+    foreach(module sph sph2d)
+      adl_module_link(${module} OpenMP::OpenMP_CXX)
+      get_target_property(type adl_${module} TYPE)
+      if(NOT type STREQUAL "INTERFACE_LIBRARY")
+        target_compile_definitions(adl_${module} PUBLIC ADL_HAVE_OPENMP)
+      endif()
+    endforeach()
   endif()
 endif()
 

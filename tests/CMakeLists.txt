@@ -26,11 +26,12 @@ endfunction()
 adl_add_tests(solver adl_core)
 adl_add_tests(sph "adl_sph;adl_grid")  # the layer tests compare with the grid reference
 adl_add_tests(grid adl_grid)
+adl_add_tests(sph2d "adl_sph2d;adl_sph;adl_linear")  # the 2D layer against 1D and the linear theory
+adl_add_tests(linear adl_linear)
 adl_add_tests(render "adl_core;adl_render")
 target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
 adl_add_tests(app adl_solver)
 # Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
-find_package(Eigen3 3.3 REQUIRED CONFIG)
 target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)
 
 # libFuzzer smoke run of the console/scene input (needs clang++; skipped without it).
