@@ -82,6 +82,7 @@ struct SlabGravity::Impl {
   SlabMeshGeometry mesh;
   int modes = 0;                             // nx / 2 + 1 Fourier modes in x
   RealBuffer rho, phi, gx, gz;               // nz * nx, row-major
+  RealBuffer packed;                         // (gx, gz, phi) per cell: one cache line per stencil row
   ComplexBuffer rho_k, phi_k, gx_k, gz_k;    // nz * modes
   ComplexBuffer left_sum;                    // the forward recursion's sums, nz * modes
   std::vector<Complex> right_sum;            // the backward recursion's running sums, modes
@@ -105,6 +106,7 @@ struct SlabGravity::Impl {
     phi = real_buffer(cells);
     gx = real_buffer(cells);
     gz = real_buffer(cells);
+    packed = real_buffer(3 * cells);
     rho_k = complex_buffer(spectrum);
     phi_k = complex_buffer(spectrum);
     gx_k = complex_buffer(spectrum);
@@ -263,6 +265,13 @@ struct SlabGravity::Impl {
     fftw_execute_dft_c2r(backward, as_fftw(phi_k.get()), phi.get());
     fftw_execute_dft_c2r(backward, as_fftw(gx_k.get()), gx.get());
     fftw_execute_dft_c2r(backward, as_fftw(gz_k.get()), gz.get());
+    const std::size_t cells = std::size_t(cfg.nx) * cfg.nz;
+    double* out = packed.get();
+    for (std::size_t c = 0; c < cells; ++c) {
+      out[3 * c] = gx[c];
+      out[3 * c + 1] = gz[c];
+      out[3 * c + 2] = phi[c];
+    }
   }
 
   // TSC interpolation of the mesh fields to the points (the assignment's weights), a
@@ -285,9 +294,10 @@ struct SlabGravity::Impl {
         const std::size_t row = std::size_t(tz.centre - 1 + b) * nx;
         double rx = 0.0, rz = 0.0, rp = 0.0;
         for (int a = 0; a < 3; ++a) {
-          rx += tx.w[a] * gx[row + ix[a]];
-          rz += tx.w[a] * gz[row + ix[a]];
-          rp += tx.w[a] * phi[row + ix[a]];
+          const double* f = packed.get() + 3 * (row + ix[a]);
+          rx += tx.w[a] * f[0];
+          rz += tx.w[a] * f[1];
+          rp += tx.w[a] * f[2];
         }
         sx += tz.w[b] * rx;
         sz += tz.w[b] * rz;
