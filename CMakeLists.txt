@@ -110,6 +110,9 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_fd bench/bench_fd.cpp)
   target_link_libraries(bench_fd PRIVATE adl_core benchmark::benchmark)
+  # the 2D layer's slab self-gravity (docs/layer2d.md)
+  add_executable(bench_slab_gravity bench/bench_slab_gravity.cpp)
+  target_link_libraries(bench_slab_gravity PRIVATE adl_sph2d benchmark::benchmark)
 endif()
 
 # --- tests ---------------------------------------------------------------------
