@@ -87,6 +87,7 @@ struct SlabGravity::Impl {
   ComplexBuffer left_sum;                    // the forward recursion's sums, nz * modes
   std::vector<Complex> right_sum;            // the backward recursion's running sums, modes
   std::vector<double> decay, link, self;     // per mode: exp(-k dz), cell coupling, cell self term
+  std::vector<double> wave_x;                // per mode: d/dx = i wave_x (the x difference)
   std::vector<Complex> left_mass, left_moment;  // k = 0: mass and first moment below a cell
   fftw_plan forward = nullptr, backward = nullptr;
 
@@ -116,6 +117,12 @@ struct SlabGravity::Impl {
     decay.assign(modes, 0.0);
     link.assign(modes, 0.0);
     self.assign(modes, 0.0);
+    wave_x.assign(modes, 0.0);
+    const double dx = c.lx / c.nx;
+    for (int m = 0; m < modes; ++m) {  // the 4th-order centred difference in Fourier space
+      const double k = 2.0 * kPi * m / c.lx;
+      wave_x[m] = (8.0 * std::sin(k * dx) - std::sin(2.0 * k * dx)) / (6.0 * dx);
+    }
     left_mass.assign(c.nz, Complex(0.0, 0.0));
     left_moment.assign(c.nz, Complex(0.0, 0.0));
     // One transform along x per z-row, all rows in one plan. The backward plan runs on
@@ -189,11 +196,11 @@ struct SlabGravity::Impl {
   //   -(c / 2k) [self rho_i + link (L_i + R_i)],  L_i = sum_{j<i} q^(i-j-1) rho_j,
   //   R_i = sum_{j>i} q^(j-i-1) rho_j, q = exp(-k dz),
   // and dPhi_k/dz = (c / 2) link (L_i - R_i) (the sign(z - z') kernel; the cell's own
-  // contribution vanishes by symmetry). Outputs carry the 1/nx of the inverse DFT.
+  // contribution vanishes by symmetry); g_x = -i wave_x Phi_k. Outputs carry the 1/nx of
+  // the inverse DFT.
   void solve_modes(int begin, int end) {
     const int nz = cfg.nz;
     const double c = cfg.four_pi_G, norm = 1.0 / cfg.nx;
-    const bool has_nyquist = cfg.nx % 2 == 0;
     for (int m = begin; m < end; ++m) right_sum[m] = Complex(0.0, 0.0);
     Complex* running = right_sum.data();
     // forward: left_sum(j) = L_j, L_{j+1} = q L_j + rho_j
@@ -215,8 +222,7 @@ struct SlabGravity::Impl {
         const Complex potential = (-0.5 * c / k * norm) * (self[m] * r[m] + link[m] * (left[m] + running[m]));
         ph[m] = potential;
         fz[m] = (-0.5 * c * norm * link[m]) * (left[m] - running[m]);
-        fx[m] = (has_nyquist && 2 * m == cfg.nx) ? Complex(0.0, 0.0)
-                                                : Complex(k * potential.imag(), -k * potential.real());
+        fx[m] = Complex(wave_x[m] * potential.imag(), -wave_x[m] * potential.real());
         running[m] = decay[m] * running[m] + r[m];
       }
     }

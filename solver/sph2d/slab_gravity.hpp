@@ -14,14 +14,20 @@
 //      Phi_0(z) =  (four_pi_G / 2)  int |z - z'| rho_0(z') dz'           (k = 0, the 1D sheet)
 //    with rho_k piecewise constant in each z cell and the kernel integrated exactly over the
 //    cell; exp(-k|z - z'|) separates, so forward and backward recursive sums give every cell
-//    in O(nz) per mode (cf. the separable-kernel Poisson solvers, e.g. Greengard & Rokhlin
-//    1987 in 1D). dPhi_k/dz comes from the same sums with the sign(z - z') kernel, not by
-//    differencing; d/dx is spectral (i k; zero at the Nyquist mode).
+//    in O(nz) per mode (the separable Green's function of two-point problems, cf. Greengard
+//    & Rokhlin 1991, Comm. Pure Appl. Math. 44, 419). dPhi_k/dz comes from the same sums with the sign(z - z') kernel, not by
+//    differencing. d/dx is the 4th-order centred difference
+//    [8 (Phi_{i+1} - Phi_{i-1}) - (Phi_{i+2} - Phi_{i-2})] / (12 dx), applied per mode as
+//    i [8 sin(k dx) - sin(2k dx)] / (6 dx). Unlike the spectral i k it vanishes at the
+//    Nyquist mode, which removes the alternating (Gibbs) error i k leaves along the row of a
+//    mass (point-mass pair force at 16 cells: 5 % with i k, 0.07 % with the difference).
 // 4. FFTW c2r back to the mesh, then TSC interpolation of -grad Phi (and Phi) to the
 //    particles. The mesh's gradient operator is antisymmetric and assignment equals
-//    interpolation, so sum_p m_p a_p = 0 to round-off (no self-force on the mesh total).
-// Accuracy: second order in dz (midpoint rule of the cell profiles; TSC smoothing of order
-// dx^2, dz^2 in the particle fields); docs/layer2d.md "Self-gravity" has the measured errors.
+//    interpolation, so sum_p m_p a_p = 0 to round-off and a lone particle feels no force of its own.
+// Accuracy: second order in dz (midpoint rule of the cell profiles), fourth order in dx for
+// mesh densities; the TSC smoothing adds errors of order dx^2, dz^2 to the particle fields;
+// the pair force is softened over ~2-4 cells. docs/layer2d.md "Self-gravity" has the
+// measured errors.
 #include <cstddef>
 #include <memory>
 

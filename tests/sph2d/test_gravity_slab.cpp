@@ -27,6 +27,8 @@ constexpr double kMeshHalfHeight = 4.0;         // in z_inf
 constexpr double kMeshFieldTolerance = 1e-3;    // max error / max|g| at nz = 256
 constexpr double kMinimumOrder = 1.8;           // log2 of the error ratio per doubling of nz
 constexpr double kParticleFieldTolerance = 2e-3;  // lattice-sampled sheet vs -2 tanh(z)
+constexpr double kPointMassTolerance8Cells = 5e-3;  // pair force at 8 cells vs exact
+constexpr double kMinimumOrderX = 3.5;          // the 4th-order x difference, per doubling of nx
 constexpr double kRoundOff = 1e-12;             // relative: momentum, symmetries
 
 double sheet_density(double z, double alpha0) {
@@ -143,10 +145,27 @@ TEST(SlabGravityMesh, PerturbationMatchesClosedFormAtK2) {
   ref.dphi_dz = [=](double z) { return eps * kFourPiG / 2 * (below(z) - above(z)); };
   const auto rho = [=](double z) { return eps * sheet_density(z, 0.0); };
   check_convergence("mode k=2 alpha0=0", [&](int nz) {
-    const MeshErrors e = mesh_errors(16, nz, lx, 1, z_half, rho, ref);
+    const MeshErrors e = mesh_errors(64, nz, lx, 1, z_half, rho, ref);
     EXPECT_LE(e.gx, kMeshFieldTolerance);
     return e;
   });
+}
+
+// g_x converges at fourth order in dx (the x difference); nz = 1024 keeps the z error below.
+TEST(SlabGravityMesh, PerturbationGxConvergesAtFourthOrderInX) {
+  const double k = 2.0, lx = 2.0 * kPi / k, eps = 0.1, z_half = kMeshHalfHeight;
+  const auto below = [=](double z) { return std::exp(-2 * z) * (sech2_f(z) - sech2_f(-z_half)); };
+  const auto above = [=](double z) { return std::exp(2 * z) * (sech2_f(-z) - sech2_f(-z_half)); };
+  ModeField ref;
+  ref.phi = [=](double z) { return -eps * kFourPiG / (2 * k) * (below(z) + above(z)); };
+  ref.dphi_dz = [=](double z) { return eps * kFourPiG / 2 * (below(z) - above(z)); };
+  const auto rho = [=](double z) { return eps * sheet_density(z, 0.0); };
+  std::vector<double> err;
+  for (int nx : {8, 16, 32}) {
+    err.push_back(mesh_errors(nx, 1024, lx, 1, z_half, rho, ref).gx);
+    std::printf("[ measured ] mode k=2 gx, nx=%d per wavelength (nz=1024): %.3e\n", nx, err.back());
+  }
+  for (std::size_t r = 1; r < err.size(); ++r) EXPECT_GE(std::log2(err[r - 1] / err[r]), kMinimumOrderX);
 }
 
 // Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n; Press et al., Numerical
@@ -203,7 +222,7 @@ TEST(SlabGravityMesh, PerturbationMatchesGreensFunctionQuadrature) {
   ref.phi = [=](double z) { return -kFourPiG / (2 * k) * (below(z) + above(z)); };
   ref.dphi_dz = [=](double z) { return kFourPiG / 2 * (below(z) - above(z)); };
   check_convergence("mode k z_inf=1 alpha0=1", [&](int nz) {
-    const MeshErrors e = mesh_errors(8, nz, lx, 2, z_half, rho, ref);
+    const MeshErrors e = mesh_errors(128, nz, lx, 2, z_half, rho, ref);
     EXPECT_LE(e.gx, kMeshFieldTolerance);
     return e;
   });
@@ -346,6 +365,52 @@ TEST(SlabGravityParticles, ShiftByOneCellInXGivesTheSameForces) {
   for (std::size_t i = 0; i < p.size(); ++i)
     diff = std::max({diff, std::abs(f.ax[i] - s.ax[i]), std::abs(f.az[i] - s.az[i])});
   EXPECT_LE(diff / scale, kRoundOff);
+}
+
+// The exact field of a mass m and its periodic images in x (period lx), in 2D:
+//   Phi = (four_pi_G m / 4 pi) ln[cosh(2 pi z / lx) - cos(2 pi x / lx)] + const,
+//   g = -(four_pi_G m / 2 lx) (sin X, sinh Z) / (cosh Z - cos X), X = 2 pi x / lx, Z = 2 pi z / lx.
+// A mass alone feels no force from its own cloud; massless probes at r cells see the exact
+// field softened over the TSC stencil (a few cells).
+TEST(SlabGravityParticles, PointMassFieldAndNoSelfForce) {
+  SlabGravityConfig cfg;
+  cfg.lx = 1.0;
+  cfg.nx = cfg.nz = 64;
+  cfg.z_margin = 0.0;
+  SlabGravity g(cfg);
+  const double z_half = 0.5, reach = z_half * (1.0 - 2.5 / cfg.nz), cell = cfg.lx / cfg.nx;
+  const double x0 = 0.3 + 0.37 * cell, z0 = -0.05 + 0.21 * cell, mass = 1.0;
+  Particles p;  // the mass, two massless anchors fixing the mesh (dz = dx), the probes
+  p.x = {x0, 0.0, 0.0};
+  p.z = {z0, reach, -reach};
+  p.m = {mass, 0.0, 0.0};
+  const std::vector<double> radii = {1, 2, 4, 8, 16};
+  const int angles = 16;
+  for (double r : radii)
+    for (int a = 0; a < angles; ++a) {
+      const double t = 2 * kPi * (a + 0.3) / angles;
+      p.x.push_back(x0 + r * cell * std::cos(t));
+      p.z.push_back(z0 + r * cell * std::sin(t));
+      p.m.push_back(0.0);
+    }
+  const Forces f = forces(g, p);
+  ASSERT_NEAR(g.mesh().z_half, z_half, 1e-14);
+  const double field_scale = kFourPiG * mass / (2 * cfg.lx);  // the sheet field of the mass
+  EXPECT_LE(std::hypot(f.ax[0], f.az[0]) / field_scale, kRoundOff) << "self-force";
+  std::vector<double> worst(radii.size(), 0.0);
+  for (std::size_t i = 3; i < p.size(); ++i) {
+    const double X = 2 * kPi * (p.x[i] - x0) / cfg.lx, Z = 2 * kPi * (p.z[i] - z0) / cfg.lx;
+    const double d = std::cosh(Z) - std::cos(X);
+    const double gx = -field_scale * std::sin(X) / d, gz = -field_scale * std::sinh(Z) / d;
+    const double err = std::hypot(f.ax[i] - gx, f.az[i] - gz) / std::hypot(gx, gz);
+    const std::size_t ring = (i - 3) / angles;
+    worst[ring] = std::max(worst[ring], err);
+  }
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    std::printf("[ measured ] point mass, probes at %2.0f cells: max |g - exact| / |exact| = %.3e\n",
+                radii[k], worst[k]);
+  EXPECT_LE(worst[3], kPointMassTolerance8Cells);
+  EXPECT_LT(worst[4], worst[3]) << "the error falls with the distance";
 }
 
 TEST(SlabGravityParticles, ThreadCountDoesNotChangeTheBits) {
