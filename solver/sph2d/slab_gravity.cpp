@@ -346,7 +346,7 @@ void SlabGravity::accelerations_from_mesh_density(const double* rho_cells, doubl
   Impl& g = *impl_;
   if (!(std::isfinite(z_half) && z_half > 0.0))
     throw std::invalid_argument("SlabGravity: z_half must be finite and > 0");
-  const double reach = z_half * (1.0 - 2.0 / g.cfg.nz);  // z_half - dz
+  const double reach = z_half * (1.0 - 2.5 / g.cfg.nz);  // z_half - 1.25 dz: the stencil inside
   for (std::size_t p = 0; p < n; ++p) {
     if (!std::isfinite(x[p]))
       throw std::runtime_error("SlabGravity: non-finite point position " + particle_name("x", p));
@@ -354,7 +354,7 @@ void SlabGravity::accelerations_from_mesh_density(const double* rho_cells, doubl
       throw std::runtime_error("SlabGravity: non-finite point position " + particle_name("z", p));
     if (std::abs(z[p]) > reach)
       throw std::out_of_range("SlabGravity: point " + particle_name("z", p) + " = " +
-                              std::to_string(z[p]) + " beyond |z| <= z_half - dz = " +
+                              std::to_string(z[p]) + " beyond |z| <= z_half - 1.25 dz = " +
                               std::to_string(reach));
   }
   g.set_mesh(z_half);

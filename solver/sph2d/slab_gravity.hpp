@@ -74,7 +74,8 @@ class SlabGravity {
   // The same fields from a density given at the cell centres (row-major, nz rows of nx;
   // row j at z = -z_half + (j + 1/2) dz) on a mesh of half-height z_half, TSC-interpolated to
   // n arbitrary points (n may be 0: the fields stay on the mesh, see mesh_gx()). Points need
-  // |z| <= z_half - dz (the stencil inside the mesh), else std::out_of_range.
+  // |z| <= z_half - 1.25 dz (the stencil inside the mesh, as in accelerations()), else
+  // std::out_of_range.
   void accelerations_from_mesh_density(const double* rho_cells, double z_half, const double* x,
                                        const double* z, std::size_t n, double* ax, double* az,
                                        double* phi = nullptr);

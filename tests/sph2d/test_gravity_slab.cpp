@@ -485,10 +485,10 @@ TEST(SlabGravityInput, PointsOutsideTheMeshAreRefused) {
   SlabGravity g(particle_config());
   const SlabGravityConfig& c = g.config();
   std::vector<double> cells(std::size_t(c.nx) * c.nz, 1.0);
-  const double z_half = 2.0, inside = z_half * (1 - 2.0 / c.nz), x = 1.0;
+  const double z_half = 2.0, inside = z_half * (1 - 2.5 / c.nz), x = 1.0;
   double ax, az;
   EXPECT_NO_THROW(g.accelerations_from_mesh_density(cells.data(), z_half, &x, &inside, 1, &ax, &az));
-  const double outside = 1.01 * inside;
+  const double outside = z_half * (1 - 2.0 / c.nz);  // its stencil would leave the mesh
   EXPECT_THROW(g.accelerations_from_mesh_density(cells.data(), z_half, &x, &outside, 1, &ax, &az),
                std::out_of_range);
 }
