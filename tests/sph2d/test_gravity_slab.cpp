@@ -26,7 +26,7 @@ constexpr double kFourPiG = 2.0;  // the tilde units: laplacian Phi = 2 rho
 constexpr double kMeshHalfHeight = 4.0;         // in z_inf
 constexpr double kMeshFieldTolerance = 1e-3;    // max error / max|g| at nz = 256
 constexpr double kMinimumOrder = 1.8;           // log2 of the error ratio per doubling of nz
-constexpr double kParticleFieldTolerance = 2e-3;  // lattice-sampled sheet vs -2 tanh(z)
+constexpr double kParticleFieldTolerance = 2e-3;  // lattice sheet vs -2 tanh(z), mesh 64 x 128
 constexpr double kPointMassTolerance8Cells = 5e-3;  // pair force at 8 cells vs exact
 constexpr double kMinimumOrderX = 3.5;          // the 4th-order x difference, per doubling of nx
 constexpr double kRoundOff = 1e-12;             // relative: momentum, symmetries
@@ -288,21 +288,32 @@ SlabGravityConfig particle_config(int threads = 1) {
 TEST(SlabGravityParticles, LatticeSheetGivesTheSheetField) {
   const double lx = 2 * kPi;
   const Particles p = sheet_lattice(128, 256, lx);
-  SlabGravity g(particle_config());
-  const Forces f = forces(g, p);
-  double z_max = 0, err = 0, err_x = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    z_max = std::max(z_max, std::abs(p.z[i]));
-    err = std::max(err, std::abs(f.az[i] + 2.0 * std::tanh(p.z[i])));
-    err_x = std::max(err_x, std::abs(f.ax[i]));
+  std::vector<double> errors;
+  for (int nz : {64, 128, 256}) {
+    SlabGravityConfig cfg = particle_config();
+    cfg.nx = nz / 2;
+    cfg.nz = nz;
+    SlabGravity g(cfg);
+    const Forces f = forces(g, p);
+    double z_max = 0, err = 0, err_x = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      z_max = std::max(z_max, std::abs(p.z[i]));
+      err = std::max(err, std::abs(f.az[i] + 2.0 * std::tanh(p.z[i])));
+      err_x = std::max(err_x, std::abs(f.ax[i]));
+    }
+    std::printf("[ measured ] lattice 128x256 on mesh %dx%d (dz = %.4f): max|az + 2 tanh z| / 2 = "
+                "%.3e, max|ax| / 2 = %.3e\n", cfg.nx, nz, g.mesh().dz(), err / 2, err_x / 2);
+    if (nz == 128) {
+      EXPECT_LE(err / 2.0, kParticleFieldTolerance);
+    }
+    EXPECT_LE(err_x / 2.0, kRoundOff) << "a lattice uniform along x";
+    // the mesh covers the particles and their stencils
+    EXPECT_DOUBLE_EQ(g.mesh().z_half, g.mesh_half_height(z_max));
+    EXPECT_GE(g.mesh().z_half - 1.25 * g.mesh().dz(), z_max);
+    errors.push_back(err);
   }
-  std::printf("[ measured ] lattice 128x256 on mesh 64x128: max|az + 2 tanh z| / 2 = %.3e, "
-              "max|ax| / 2 = %.3e\n", err / 2, err_x / 2);
-  EXPECT_LE(err / 2.0, kParticleFieldTolerance);
-  EXPECT_LE(err_x / 2.0, kParticleFieldTolerance);
-  // the mesh covers the particles and their stencils
-  EXPECT_DOUBLE_EQ(g.mesh().z_half, g.mesh_half_height(z_max));
-  EXPECT_GT(g.mesh().z_half - g.mesh().dz(), z_max);
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
 }
 
 TEST(SlabGravityParticles, TotalForceVanishesToRoundOff) {
