@@ -41,6 +41,15 @@ struct ModeField {
   std::function<double(double)> phi, dphi_dz;
 };
 
+// The mode's field from B(z) = int_{-Z}^z e^{-k(z - z')} rho dz' and A(z) = int_z^Z
+// e^{-k(z' - z)} rho dz': Phi_k = -(four_pi_G / 2k) (B + A), dPhi_k/dz = (four_pi_G / 2) (B - A).
+ModeField green_field(double k, std::function<double(double)> below, std::function<double(double)> above) {
+  ModeField f;
+  f.phi = [=](double z) { return -kFourPiG / (2 * k) * (below(z) + above(z)); };
+  f.dphi_dz = [=](double z) { return kFourPiG / 2 * (below(z) - above(z)); };
+  return f;
+}
+
 struct MeshErrors {
   double phi = 0, gx = 0, gz = 0;  // max error / max|reference| of each field
 };
@@ -128,21 +137,21 @@ TEST(SlabGravityMesh, SechSheetConvergesToTheSpitzerField) {
 // 2a. alpha0 = 0, k = 2: the Green's function integral of sech^2 has a closed form. With
 //   F(z) = int_{-inf}^z e^{2z'} sech^2 z' dz' = 2 [ln(1 + e^{2z}) - e^{2z} / (1 + e^{2z})]
 // the density truncated at |z| = Z (as on the mesh) has
-//   B(z) = int_{-Z}^z e^{-2(z - z')} sech^2 z' dz' = e^{-2z} [F(z) - F(-Z)],
-//   A(z) = int_z^Z e^{-2(z' - z)} sech^2 z' dz' = e^{2z} [F(-z) - F(-Z)],
-// Phi_k = -(four_pi_G / 2k) (B + A), dPhi_k/dz = (four_pi_G / 2) (B - A).
+//   B(z) = e^{-2z} [F(z) - F(-Z)],  A(z) = e^{2z} [F(-z) - F(-Z)].
 double sech2_f(double z) {
   const double u = std::exp(2.0 * z);
   return 2.0 * (std::log1p(u) - u / (1.0 + u));
 }
 
+ModeField closed_form_k2(double eps, double z_half) {
+  return green_field(
+      2.0, [=](double z) { return eps * std::exp(-2 * z) * (sech2_f(z) - sech2_f(-z_half)); },
+      [=](double z) { return eps * std::exp(2 * z) * (sech2_f(-z) - sech2_f(-z_half)); });
+}
+
 TEST(SlabGravityMesh, PerturbationMatchesClosedFormAtK2) {
   const double k = 2.0, lx = 2.0 * kPi / k, eps = 0.1, z_half = kMeshHalfHeight;
-  const auto below = [=](double z) { return std::exp(-2 * z) * (sech2_f(z) - sech2_f(-z_half)); };
-  const auto above = [=](double z) { return std::exp(2 * z) * (sech2_f(-z) - sech2_f(-z_half)); };
-  ModeField ref;
-  ref.phi = [=](double z) { return -eps * kFourPiG / (2 * k) * (below(z) + above(z)); };
-  ref.dphi_dz = [=](double z) { return eps * kFourPiG / 2 * (below(z) - above(z)); };
+  const ModeField ref = closed_form_k2(eps, z_half);
   const auto rho = [=](double z) { return eps * sheet_density(z, 0.0); };
   check_convergence("mode k=2 alpha0=0", [&](int nz) {
     const MeshErrors e = mesh_errors(64, nz, lx, 1, z_half, rho, ref);
@@ -154,11 +163,7 @@ TEST(SlabGravityMesh, PerturbationMatchesClosedFormAtK2) {
 // g_x converges at fourth order in dx (the x difference); nz = 1024 keeps the z error below.
 TEST(SlabGravityMesh, PerturbationGxConvergesAtFourthOrderInX) {
   const double k = 2.0, lx = 2.0 * kPi / k, eps = 0.1, z_half = kMeshHalfHeight;
-  const auto below = [=](double z) { return std::exp(-2 * z) * (sech2_f(z) - sech2_f(-z_half)); };
-  const auto above = [=](double z) { return std::exp(2 * z) * (sech2_f(-z) - sech2_f(-z_half)); };
-  ModeField ref;
-  ref.phi = [=](double z) { return -eps * kFourPiG / (2 * k) * (below(z) + above(z)); };
-  ref.dphi_dz = [=](double z) { return eps * kFourPiG / 2 * (below(z) - above(z)); };
+  const ModeField ref = closed_form_k2(eps, z_half);
   const auto rho = [=](double z) { return eps * sheet_density(z, 0.0); };
   std::vector<double> err;
   for (int nx : {8, 16, 32}) {
@@ -168,41 +173,18 @@ TEST(SlabGravityMesh, PerturbationGxConvergesAtFourthOrderInX) {
   for (std::size_t r = 1; r < err.size(); ++r) EXPECT_GE(std::log2(err[r - 1] / err[r]), kMinimumOrderX);
 }
 
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n; Press et al., Numerical
-// Recipes, gauleg).
-void gauss_legendre(int n, std::vector<double>& node, std::vector<double>& weight) {
-  node.assign(n, 0.0);
-  weight.assign(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = 0.0;
-      for (int j = 1; j <= n; ++j) {
-        const double p2 = p1;
-        p1 = p0;
-        p0 = ((2.0 * j - 1.0) * x * p1 - (j - 1.0) * p2) / j;
-      }
-      dp = n * (x * p0 - p1) / (x * x - 1.0);
-      const double dx = p0 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-15) break;
-    }
-    node[i] = x;
-    weight[i] = 2.0 / ((1.0 - x * x) * dp * dp);
-  }
-}
-
-// int_a^b f by composite 10-point Gauss-Legendre on panels no wider than 0.1.
+// int_a^b f by composite 5-point Gauss-Legendre (Abramowitz & Stegun 25.4.30) on panels no
+// wider than 0.05 (error ~ h^10: far below the mesh errors measured).
 double quadrature(double a, double b, const std::function<double(double)>& f) {
-  static std::vector<double> node, weight;
-  if (node.empty()) gauss_legendre(10, node, weight);
-  const int panels = std::max(1, int(std::ceil((b - a) / 0.1)));
+  static const double node[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                 0.5384693101056831, 0.9061798459386640};
+  static const double weight[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                   0.4786286704993665, 0.2369268850561891};
+  const int panels = std::max(1, int(std::ceil((b - a) / 0.05)));
   const double h = (b - a) / panels;
   double sum = 0.0;
-  for (int p = 0; p < panels; ++p) {
-    const double mid = a + (p + 0.5) * h;
-    for (std::size_t q = 0; q < node.size(); ++q) sum += 0.5 * h * weight[q] * f(mid + 0.5 * h * node[q]);
-  }
+  for (int p = 0; p < panels; ++p)
+    for (int q = 0; q < 5; ++q) sum += 0.5 * h * weight[q] * f(a + (p + 0.5 + 0.5 * node[q]) * h);
   return sum;
 }
 
@@ -218,9 +200,7 @@ TEST(SlabGravityMesh, PerturbationMatchesGreensFunctionQuadrature) {
   const auto above = [=](double z) {
     return quadrature(z, z_half, [&](double s) { return std::exp(-k * (s - z)) * rho(s); });
   };
-  ModeField ref;
-  ref.phi = [=](double z) { return -kFourPiG / (2 * k) * (below(z) + above(z)); };
-  ref.dphi_dz = [=](double z) { return kFourPiG / 2 * (below(z) - above(z)); };
+  const ModeField ref = green_field(k, below, above);
   check_convergence("mode k z_inf=1 alpha0=1", [&](int nz) {
     const MeshErrors e = mesh_errors(128, nz, lx, 2, z_half, rho, ref);
     EXPECT_LE(e.gx, kMeshFieldTolerance);
