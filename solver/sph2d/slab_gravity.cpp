@@ -262,7 +262,7 @@ struct SlabGravity::Impl {
     const int threads = cfg.threads;
     const int chunk = (modes - 1 + threads - 1) / threads;
 #ifdef ADL_HAVE_OPENMP
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
 #endif
     for (int t = 0; t < threads; ++t) {
       const int begin = 1 + t * chunk, end = std::min(modes, begin + chunk);
@@ -288,7 +288,7 @@ struct SlabGravity::Impl {
     const double dx = mesh.dx(), dz = mesh.dz();
     const long count = long(n);
 #ifdef ADL_HAVE_OPENMP
-#pragma omp parallel for schedule(static) num_threads(cfg.threads)
+#pragma omp parallel for schedule(static) num_threads(cfg.threads) if (cfg.threads > 1)
 #endif
     for (long p = 0; p < count; ++p) {
       const double xw = x[p] - cfg.lx * std::floor(x[p] / cfg.lx);
