@@ -36,7 +36,8 @@ std::vector<ParamSpec> build_table() {
       {"mu_ion", "m_H", K::Real, 30.0, 1.0, 1000.0, "mean molecular mass of the ions", "layer"},
   };
   // Each module owns its section of the table (solver/<module>/params.cpp).
-  for (auto section : {fd_param_specs, sph_param_specs, grid_param_specs, thermal_param_specs})
+  for (auto section : {fd_param_specs, sph_param_specs, grid_param_specs, thermal_param_specs,
+                       sph2d_param_specs})
     for (auto& spec : section()) t.push_back(std::move(spec));
   return t;
 }

@@ -76,6 +76,7 @@ std::vector<ParamSpec> fd_param_specs();
 std::vector<ParamSpec> sph_param_specs();
 std::vector<ParamSpec> grid_param_specs();
 std::vector<ParamSpec> thermal_param_specs();
+std::vector<ParamSpec> sph2d_param_specs();
 const ParamSpec* find_param(std::string_view name);
 // Nearest table name by edit distance (for "did you mean" hints); empty if none is close.
 std::string nearest_param_name(std::string_view name);
