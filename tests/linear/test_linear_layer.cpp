@@ -1,0 +1,176 @@
+// The linear theory of the layer (solver/linear, docs/linear.md): Ledoux's marginal mode,
+// the thin-sheet limit, convergence in z, the field's stabilisation and the drift.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/linear/linear_layer.hpp"
+
+namespace {
+using namespace adl::linear;
+
+LayerModel model(double alpha0) {
+  LayerModel m;
+  m.alpha0 = alpha0;
+  return m;
+}
+LinearOptions cells(int nz) {
+  LinearOptions o;
+  o.nz = nz;
+  return o;
+}
+double tau_s(const LayerModel& m, double kz, Parity p, Flux f, int nz) {
+  return m.tau * growth_rate(m, kz / m.z_inf(), p, f, cells(nz));
+}
+
+// Ledoux (1951): the isothermal sheet's even mode is marginal at k z_inf = 1 exactly.
+constexpr double kLedouxTol = 1e-4;  // nz = 100: second order, measured 2.2e-5
+TEST(LinearLedoux, MarginalModeAtKzinfOne) {
+  const Dispersion d = dispersion(model(0), Parity::Even, Flux::Frozen, 0.6, 1.4, 5, cells(100));
+  EXPECT_NEAR(d.k_marginal, 1.0, kLedouxTol);
+}
+
+TEST(LinearLedoux, UnstableBelowStableAbove) {
+  const LayerModel m = model(0);
+  for (double kz : {0.1, 0.5, 0.9, 0.99}) EXPECT_GT(tau_s(m, kz, Parity::Even, Flux::Frozen, 100), 0.05) << kz;
+  for (double kz : {1.01, 1.5, 3.0}) EXPECT_LT(tau_s(m, kz, Parity::Even, Flux::Frozen, 100), 1e-9) << kz;
+}
+
+// The marginal eigenfunction is drho ~ sech^3(z/z_inf) (dPhi ~ sech, drho = -rho0 dPhi);
+// near k = 1 the growing mode approaches it with an error O(tau^2 s^2).
+constexpr double kLedouxShapeTol = 5e-3;
+TEST(LinearLedoux, EigenfunctionNearMarginalIsSechCubed) {
+  const Mode mode = fastest_mode(model(0), 0.999, Parity::Even, Flux::Frozen, cells(200));
+  ASSERT_GT(mode.growth_rate, 0.0);
+  for (size_t j = 0; j < mode.z.size(); ++j)
+    EXPECT_NEAR(mode.drho[j], std::pow(1.0 / std::cosh(mode.z[j]), 3), kLedouxShapeTol) << mode.z[j];
+}
+
+// Kink modes of the unmagnetised and of the frozen-flux layer do not grow.
+constexpr double kStableFloor = 1e-9;  // 1/t_dyn: round-off of the neutral modes
+TEST(LinearLedoux, KinkModesStable) {
+  for (double alpha0 : {0.0, 1.0})
+    for (double kz : {0.05, 0.5, 1.0, 2.0})
+      EXPECT_LT(tau_s(model(alpha0), kz, Parity::Odd, Flux::Frozen, 60), kStableFloor)
+          << alpha0 << " " << kz;
+}
+
+// The fastest growing mode of the isothermal sheet converges in nz (numbers in docs/linear.md).
+constexpr double kFastestKTol = 2e-4;  // k z_inf between nz = 60 and 120
+constexpr double kFastestSTol = 5e-5;  // tau s between nz = 60 and 120
+TEST(LinearLedoux, FastestModeConverges) {
+  const Dispersion a = dispersion(model(0), Parity::Even, Flux::Frozen, 0.3, 0.7, 3, cells(60));
+  const Dispersion b = dispersion(model(0), Parity::Even, Flux::Frozen, 0.3, 0.7, 3, cells(120));
+  EXPECT_NEAR(a.k_fastest, b.k_fastest, kFastestKTol);
+  EXPECT_NEAR(a.s_fastest * 0.156021, b.s_fastest * 0.156021, kFastestSTol);
+  EXPECT_GT(b.k_fastest, 0.3);
+  EXPECT_LT(b.k_fastest, 0.7);
+}
+
+// Thin sheet: tau^2 s^2 = 2 k - (c_eff^2 + J) k^2 + O(k^3), with 2 pi G Sigma = 1 * 2,
+// c_eff^2 = dPi/dSigma = (1 + alpha0)(1 + 4 alpha0)/(1 + 2 alpha0) (frozen flux, vertical
+// balance kept) and J = int int rho0(z) |z - z'| drho(z') dz dz' the finite thickness's
+// correction to the gravity (drho per unit column of the compressed layer, docs/linear.md).
+double thin_sheet_k2_coefficient(double a) {
+  const double zi = 1 + a, c2 = (1 + a) * (1 + 4 * a) / (1 + 2 * a);
+  const int n = 40001;
+  const double L = 40 * zi, h = 2 * L / (n - 1);
+  double J = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = -L + i * h, x = std::abs(z / zi);
+    const double rho = 1 / (std::cosh(x) * std::cosh(x)) / (1 + a);
+    const double drho = 0.5 * (2 * (1 + a) / (1 + 2 * a) * rho - z * rho * 2 / zi * std::tanh(z / zi) / (1 + 2 * a));
+    const double inner = 2 * zi * zi * (x + std::log1p(std::exp(-2 * x))) / (1 + a);  // int rho0 |z-z'|
+    J += inner * drho * h;
+  }
+  return c2 + J;
+}
+
+constexpr double kThinSheetTol = 0.03;  // relative error of the k^2 coefficient at k z_inf = 0.01
+TEST(LinearThinSheet, SmallKLimit) {
+  for (double a : {0.0, 1.0}) {
+    const LayerModel m = model(a);
+    const double c = thin_sheet_k2_coefficient(a);
+    double previous = 0;
+    for (double kz : {0.04, 0.02, 0.01}) {
+      const double k = kz / m.z_inf();
+      const double ts = tau_s(m, kz, Parity::Even, Flux::Frozen, 200);
+      const double ratio = ts * ts / (2 * k - c * k * k);
+      const double err = std::abs((2 * k - ts * ts) / (k * k) / c - 1);
+      EXPECT_LT(std::abs(ratio - 1), 3 * kz) << a << " " << kz;  // -> 1 at O(k)
+      if (previous > 0) EXPECT_NEAR(previous / err, 2.0, 0.5) << a << " " << kz;  // first order
+      previous = err;
+      if (kz == 0.01) EXPECT_LT(err, kThinSheetTol) << a;
+    }
+  }
+}
+
+// Second order in the z resolution.
+TEST(LinearConvergence, SecondOrderInNz) {
+  for (double a : {0.0, 1.0}) {
+    const LayerModel m = model(a);
+    const double s1 = tau_s(m, 0.6, Parity::Even, Flux::Frozen, 50);
+    const double s2 = tau_s(m, 0.6, Parity::Even, Flux::Frozen, 100);
+    const double s3 = tau_s(m, 0.6, Parity::Even, Flux::Frozen, 200);
+    const double order = std::log2((s2 - s1) / (s3 - s2));
+    EXPECT_NEAR(order, 2.0, 0.3) << a;
+    EXPECT_LT(std::abs(s3 - s2), 1e-4 * s3) << a;
+  }
+}
+
+// The lid at z_max z_inf: the growth rate does not depend on where it is.
+constexpr double kLidTol = 2e-5;  // relative, nz = 100 (the grid changes with z_max too)
+TEST(LinearConvergence, LidHeight) {
+  for (double a : {0.0, 1.0}) {
+    LinearOptions o8 = cells(100), o14 = cells(100);
+    o8.z_max = 8, o14.z_max = 14;
+    const LayerModel m = model(a);
+    const double s8 = growth_rate(m, 0.5 / m.z_inf(), Parity::Even, Flux::Frozen, o8);
+    const double s14 = growth_rate(m, 0.5 / m.z_inf(), Parity::Even, Flux::Frozen, o14);
+    EXPECT_NEAR(s8 / s14, 1.0, kLidTol) << a;
+  }
+}
+
+// Frozen flux: the field stabilises; the marginal k and the largest growth rate fall with alpha0.
+TEST(LinearField, FrozenFluxStabilises) {
+  double k_prev = 1e9, s_prev = 1e9;
+  for (double a : {0.0, 0.5, 1.0}) {
+    const LayerModel m = model(a);
+    const Dispersion d =
+        dispersion(m, Parity::Even, Flux::Frozen, 0.2 / m.z_inf(), 1.2 / m.z_inf(), 6, cells(60));
+    ASSERT_FALSE(std::isnan(d.k_marginal)) << a;
+    EXPECT_LT(d.k_marginal * m.z_inf(), k_prev) << a;
+    EXPECT_LT(d.s_fastest * m.tau, s_prev) << a;
+    k_prev = d.k_marginal * m.z_inf(), s_prev = d.s_fastest * m.tau;
+  }
+}
+
+// With the drift (the paper's eps and tau) the field slips: the growth rate is at least the
+// frozen one, and the frozen flux's marginal k grows.
+TEST(LinearField, DriftUnstableAtFrozenMarginal) {
+  const LayerModel m = LayerModel::from(adl::Params());
+  EXPECT_NEAR(m.tau, 0.156021, 1e-5);
+  const Dispersion frozen =
+      dispersion(m, Parity::Even, Flux::Frozen, 0.6 / m.z_inf(), 1.2 / m.z_inf(), 4, cells(60));
+  ASSERT_FALSE(std::isnan(frozen.k_marginal));
+  EXPECT_GT(growth_rate(m, frozen.k_marginal, Parity::Even, Flux::Drift, cells(60)), 0.1);
+  for (double kz : {0.1, 0.4, 0.8})
+    EXPECT_GT(tau_s(m, kz, Parity::Even, Flux::Drift, 60), tau_s(m, kz, Parity::Even, Flux::Frozen, 60));
+}
+
+TEST(LinearInput, BadInputRefused) {
+  const LayerModel m = model(1);
+  EXPECT_THROW(growth_rate(m, 0.0, Parity::Even, Flux::Frozen), std::invalid_argument);
+  EXPECT_THROW(growth_rate(m, -1.0, Parity::Even, Flux::Frozen), std::invalid_argument);
+  EXPECT_THROW(growth_rate(m, std::nan(""), Parity::Even, Flux::Frozen), std::invalid_argument);
+  EXPECT_THROW(fastest_mode(m, 0.5, Parity::Even, Flux::Frozen, cells(15)), std::invalid_argument);
+  EXPECT_THROW(dispersion(m, Parity::Even, Flux::Frozen, 0.0, 1.0, 5), std::invalid_argument);
+  EXPECT_THROW(dispersion(m, Parity::Even, Flux::Frozen, 1.0, 0.5, 5), std::invalid_argument);
+  EXPECT_THROW(dispersion(m, Parity::Even, Flux::Frozen, 0.1, 1.0, 2), std::invalid_argument);
+  LayerModel bad = m;
+  bad.alpha0 = -1;
+  EXPECT_THROW(growth_rate(bad, 0.5, Parity::Even, Flux::Frozen), std::invalid_argument);
+}
+
+}  // namespace
