@@ -26,3 +26,5 @@ target_link_libraries(adlayer PRIVATE adl_session adl_pictures adl_cli adl_rende
 set_target_properties(adlayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # adlayer view (docs/window.md)
 target_link_libraries(adlayer PRIVATE adl_window)
+# adlayer linear: the layer's linear theory (solver/linear, docs/linear.md)
+target_link_libraries(adlayer PRIVATE adl_linear)
