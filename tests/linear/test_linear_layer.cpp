@@ -132,17 +132,30 @@ TEST(LinearConvergence, LidHeight) {
   }
 }
 
-// Frozen flux: the field stabilises; the marginal k and the largest growth rate fall with alpha0.
+// Frozen flux with B0^2 = alpha0 rho0: Ledoux's mode, scaled to z_inf = 1 + alpha0, is an
+// exact s = 0 solution (an incompressible displacement keeps B^2/rho = alpha0, so the total
+// pressure (1 + alpha0) rho acts as an isothermal gas's; docs/linear.md): k_marginal z_inf = 1
+// for every alpha0. The field stabilises: k_marginal (1/z~) and the largest tau s fall.
+constexpr double kFrozenMarginalTol = 1e-3;  // nz = 100: measured 3.9e-4 at alpha0 = 1
+TEST(LinearField, FrozenMarginalIsLedouxScaled) {
+  for (double a : {0.5, 1.0}) {
+    const LayerModel m = model(a);
+    const Dispersion d =
+        dispersion(m, Parity::Even, Flux::Frozen, 0.9 / m.z_inf(), 1.1 / m.z_inf(), 3, cells(100));
+    EXPECT_NEAR(d.k_marginal * m.z_inf(), 1.0, kFrozenMarginalTol) << a;
+  }
+}
+
 TEST(LinearField, FrozenFluxStabilises) {
   double k_prev = 1e9, s_prev = 1e9;
   for (double a : {0.0, 0.5, 1.0}) {
     const LayerModel m = model(a);
     const Dispersion d =
-        dispersion(m, Parity::Even, Flux::Frozen, 0.2 / m.z_inf(), 1.2 / m.z_inf(), 6, cells(60));
+        dispersion(m, Parity::Even, Flux::Frozen, 0.2 / m.z_inf(), 1.2 / m.z_inf(), 6, cells(40));
     ASSERT_FALSE(std::isnan(d.k_marginal)) << a;
-    EXPECT_LT(d.k_marginal * m.z_inf(), k_prev) << a;
+    EXPECT_LT(d.k_marginal, k_prev) << a;
     EXPECT_LT(d.s_fastest * m.tau, s_prev) << a;
-    k_prev = d.k_marginal * m.z_inf(), s_prev = d.s_fastest * m.tau;
+    k_prev = d.k_marginal, s_prev = d.s_fastest * m.tau;
   }
 }
 
