@@ -107,17 +107,19 @@ struct Case {
   linear::Dispersion d;
 };
 
+// Im s is shown for the growing modes only (for a stable k the leading mode is a neutral one).
 void print_table(const std::vector<Case>& cases, const linear::LayerModel& m, const TildeUnits& u,
-                 FILE* out) {
+                 double growth_floor, FILE* out) {
   const double myr = 1e6 * si::yr;
-  std::fprintf(out, "%-6s %-4s %9s %10s %11s %11s %12s %12s\n", "flux", "par", "k_zinf",
-               "k_tilde", "lambda_z~", "lambda_AU", "s_1/t~", "s_1/Myr");
+  std::fprintf(out, "%-6s %-4s %9s %10s %11s %11s %12s %12s %10s\n", "flux", "par", "k_zinf",
+               "k_tilde", "lambda_z~", "lambda_AU", "s_1/t~", "s_1/Myr", "Im_s_1/t~");
   for (const Case& c : cases)
     for (size_t i = 0; i < c.d.k.size(); ++i) {
       const double k = c.d.k[i], lambda = 2 * si::pi / k;
-      std::fprintf(out, "%-6s %-4s %9.5f %10.6f %11.5g %11.5g %12.6g %12.6g\n", name(c.flux),
-                   name(c.parity), k * m.z_inf(), k, lambda, lambda * u.length / si::AU, c.d.s[i],
-                   c.d.s[i] / u.time * myr);
+      std::fprintf(out, "%-6s %-4s %9.5f %10.6f %11.5g %11.5g %12.6g %12.6g %10.4g\n",
+                   name(c.flux), name(c.parity), k * m.z_inf(), k, lambda,
+                   lambda * u.length / si::AU, c.d.s[i], c.d.s[i] / u.time * myr,
+                   c.d.s[i] > growth_floor ? c.d.frequency[i] : 0.0);
     }
 }
 
@@ -145,14 +147,15 @@ void write_csv(const std::string& path, const std::vector<Case>& cases,
                const linear::LayerModel& m, const TildeUnits& u) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("--csv: cannot write '" + path + "'");
-  f << "flux,parity,k_zinf,k_tilde,lambda_tilde,lambda_AU,s_tilde,s_per_Myr\n";
+  f << "flux,parity,k_zinf,k_tilde,lambda_tilde,lambda_AU,s_tilde,s_per_Myr,omega_tilde\n";
   for (const Case& c : cases)
     for (size_t i = 0; i < c.d.k.size(); ++i) {
       const double k = c.d.k[i];
       char row[256];
-      std::snprintf(row, sizeof row, "%s,%s,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g\n", name(c.flux),
-                    name(c.parity), k * m.z_inf(), k, 2 * si::pi / k,
-                    2 * si::pi / k * u.length / si::AU, c.d.s[i], c.d.s[i] / u.time * 1e6 * si::yr);
+      std::snprintf(row, sizeof row, "%s,%s,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%.8g\n",
+                    name(c.flux), name(c.parity), k * m.z_inf(), k, 2 * si::pi / k,
+                    2 * si::pi / k * u.length / si::AU, c.d.s[i],
+                    c.d.s[i] / u.time * 1e6 * si::yr, c.d.frequency[i]);
       f << row;
     }
   if (!f) throw std::runtime_error("--csv: writing '" + path + "' failed");
@@ -173,7 +176,7 @@ int run_linear(const std::vector<std::string>& args, const std::string&) {
     for (linear::Parity p : a.parities)
       cases.push_back({f, p, linear::dispersion(m, p, f, a.k_min * to_tilde, a.k_max * to_tilde,
                                                 a.n, a.options)});
-  print_table(cases, m, u, stdout);
+  print_table(cases, m, u, a.options.growth_floor, stdout);
   print_summary(cases, m, u, a.options.growth_floor);
   if (!a.csv.empty()) write_csv(a.csv, cases, m, u);
   return 0;

@@ -66,7 +66,9 @@ Dispersion dispersion(const LayerModel& m, Parity parity, Flux flux, double k_mi
   Dispersion d;
   for (int i = 0; i < n; ++i) {
     d.k.push_back(k_min + (k_max - k_min) * i / (n - 1));
-    d.s.push_back(growth_rate(m, d.k.back(), parity, flux, o));
+    const std::complex<double> s = leading_eigenvalue(m, d.k.back(), parity, flux, o);
+    d.s.push_back(s.real());
+    d.frequency.push_back(s.imag());
   }
   int imax = 0;
   for (int i = 1; i < n; ++i)

@@ -52,10 +52,15 @@ Eigen::VectorXcd eigenvector(const Eigen::MatrixXd& C, cd s) {
 
 }  // namespace
 
-double growth_rate(const LayerModel& m, double k, Parity parity, Flux flux, const LinearOptions& o) {
+std::complex<double> leading_eigenvalue(const LayerModel& m, double k, Parity parity, Flux flux,
+                                        const LinearOptions& o) {
   check_inputs(m, k, o);
   const LayerGrid g = make_grid(m, o);
-  return largest_eigenvalue(layer_operator(m, g, k, parity, flux, o)).real();
+  return largest_eigenvalue(layer_operator(m, g, k, parity, flux, o));
+}
+
+double growth_rate(const LayerModel& m, double k, Parity parity, Flux flux, const LinearOptions& o) {
+  return leading_eigenvalue(m, k, parity, flux, o).real();
 }
 
 Mode fastest_mode(const LayerModel& m, double k, Parity parity, Flux flux, const LinearOptions& o) {

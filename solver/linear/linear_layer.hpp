@@ -7,6 +7,7 @@
 // (exact Green's function), frozen flux or with the ambipolar drift. Even (sausage:
 // drho even in z) and odd (kink) modes. The eigenproblem is first order in s, solved
 // dense (Eigen) on a stretched staggered grid 0 <= z <= Z.
+#include <complex>
 #include <vector>
 
 #include "solver/core/params.hpp"
@@ -43,12 +44,16 @@ struct Mode {
 // k <= 0 or not finite, nz < 16, a bad model or bad options.
 Mode fastest_mode(const LayerModel& m, double k, Parity parity, Flux flux,
                   const LinearOptions& o = {});
-// Re s only (no eigenfunction): the dispersion's and the refinements' evaluation.
+// s of that mode (Im s >= 0 of a pair) without the eigenfunction.
+std::complex<double> leading_eigenvalue(const LayerModel& m, double k, Parity parity, Flux flux,
+                                        const LinearOptions& o = {});
+// Re s only: the dispersion's and the refinements' evaluation.
 double growth_rate(const LayerModel& m, double k, Parity parity, Flux flux,
                    const LinearOptions& o = {});
 
 struct Dispersion {
   std::vector<double> k, s;  // k (1/z~) from k_min to k_max, n points; s = Re s (1/t~)
+  std::vector<double> frequency;  // Im s (1/t~) of the same mode at each k
   double k_marginal;  // where Re s falls to growth_floor above the unstable band, refined
                       // by bisection; NaN if Re s does not cross it in [k_min, k_max]
   double k_fastest, s_fastest;  // the maximum of Re s, refined by golden section

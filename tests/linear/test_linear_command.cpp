@@ -24,7 +24,7 @@ TEST(LinearCommand, RunsAndWritesCsv) {
   std::string line;
   int rows = 0;
   std::getline(f, line);
-  EXPECT_EQ(line, "flux,parity,k_zinf,k_tilde,lambda_tilde,lambda_AU,s_tilde,s_per_Myr");
+  EXPECT_EQ(line, "flux,parity,k_zinf,k_tilde,lambda_tilde,lambda_AU,s_tilde,s_per_Myr,omega_tilde");
   while (std::getline(f, line)) ++rows;
   EXPECT_EQ(rows, 5);
 }

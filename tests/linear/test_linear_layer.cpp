@@ -99,9 +99,13 @@ TEST(LinearThinSheet, SmallKLimit) {
       const double ratio = ts * ts / (2 * k - c * k * k);
       const double err = std::abs((2 * k - ts * ts) / (k * k) / c - 1);
       EXPECT_LT(std::abs(ratio - 1), 3 * kz) << a << " " << kz;  // -> 1 at O(k)
-      if (previous > 0) EXPECT_NEAR(previous / err, 2.0, 0.5) << a << " " << kz;  // first order
+      if (previous > 0) {
+        EXPECT_NEAR(previous / err, 2.0, 0.5) << a << " " << kz;  // first order
+      }
       previous = err;
-      if (kz == 0.01) EXPECT_LT(err, kThinSheetTol) << a;
+      if (kz == 0.01) {
+        EXPECT_LT(err, kThinSheetTol) << a;
+      }
     }
   }
 }
