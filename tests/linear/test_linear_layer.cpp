@@ -47,6 +47,67 @@ TEST(LinearLedoux, EigenfunctionNearMarginalIsSechCubed) {
     EXPECT_NEAR(mode.drho[j], std::pow(1.0 / std::cosh(mode.z[j]), 3), kLedouxShapeTol) << mode.z[j];
 }
 
+// An independent solution of the alpha0 = 0 problem by shooting (z_inf = 1). Without a field
+// the flow is potential: v = -grad h / (tau^2 s), h = r + phi, and with sigma2 = tau^2 s^2
+//   h'' = -(rho0'/rho0) h' + k^2 h + sigma2 (h - phi),   phi'' = k^2 phi + 2 rho0 (h - phi),
+// even at z = 0 (h' = phi' = 0). At Z (rho0 ~ 0, rho0'/rho0 -> -2): phi ~ exp(-kz), and h has
+// exp(lambda z), lambda = 1 +- sqrt(1 + k^2 + sigma2), plus the part forced by phi; the
+// physical mode has no exp(lambda_+ z). sigma2 is the root of that 2x2 condition.
+struct ShootingState {
+  double h, dh, phi, dphi;
+};
+ShootingState shoot(double k, double sigma2, double h0, double phi0, double Z) {
+  auto rhs = [&](double z, const ShootingState& y) {
+    const double rho = 1 / (std::cosh(z) * std::cosh(z)), dl = -2 * std::tanh(z);
+    return ShootingState{y.dh, -dl * y.dh + k * k * y.h + sigma2 * (y.h - y.phi), y.dphi,
+                         k * k * y.phi + 2 * rho * (y.h - y.phi)};
+  };
+  auto axpy = [](const ShootingState& y, double a, const ShootingState& d) {
+    return ShootingState{y.h + a * d.h, y.dh + a * d.dh, y.phi + a * d.phi, y.dphi + a * d.dphi};
+  };
+  ShootingState y{h0, 0, phi0, 0};
+  const int n = 16000;
+  const double dz = Z / n;
+  for (int i = 0; i < n; ++i) {  // RK4
+    const double z = i * dz;
+    const ShootingState k1 = rhs(z, y), k2 = rhs(z + dz / 2, axpy(y, dz / 2, k1));
+    const ShootingState k3 = rhs(z + dz / 2, axpy(y, dz / 2, k2)), k4 = rhs(z + dz, axpy(y, dz, k3));
+    y = ShootingState{y.h + dz / 6 * (k1.h + 2 * k2.h + 2 * k3.h + k4.h),
+                      y.dh + dz / 6 * (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh),
+                      y.phi + dz / 6 * (k1.phi + 2 * k2.phi + 2 * k3.phi + k4.phi),
+                      y.dphi + dz / 6 * (k1.dphi + 2 * k2.dphi + 2 * k3.dphi + k4.dphi)};
+  }
+  return y;
+}
+double shooting_condition(double k, double sigma2) {
+  const double Z = 8, lm = 1 - std::sqrt(1 + k * k + sigma2);
+  double row[2][2];
+  for (int c = 0; c < 2; ++c) {
+    const ShootingState y = shoot(k, sigma2, c == 0, c == 1, Z);
+    const double hp = -sigma2 * y.phi / (2 * k - sigma2);  // h forced by phi ~ exp(-kz)
+    row[0][c] = y.dphi + k * y.phi;
+    row[1][c] = (y.dh + k * hp) - lm * (y.h - hp);
+  }
+  return row[0][0] * row[1][1] - row[0][1] * row[1][0];
+}
+double shooting_sigma2(double k, double guess) {
+  double a = guess, b = guess * 1.01, fa = shooting_condition(k, a), fb = shooting_condition(k, b);
+  for (int it = 0; it < 40 && std::abs(b - a) > 1e-13; ++it) {  // secant
+    const double c = b - fb * (b - a) / (fb - fa);
+    a = b, fa = fb, b = c, fb = shooting_condition(k, b);
+  }
+  return b;
+}
+
+constexpr double kShootingTol = 3e-5;  // relative, tau^2 s^2 at nz = 200 against shooting
+TEST(LinearLedoux, AgreesWithShooting) {
+  const LayerModel m = model(0);
+  for (double k : {0.2, 0.5, 0.8}) {
+    const double ts = tau_s(m, k, Parity::Even, Flux::Frozen, 200);
+    EXPECT_NEAR(shooting_sigma2(k, ts * ts) / (ts * ts), 1.0, kShootingTol) << k;
+  }
+}
+
 // Kink modes of the unmagnetised and of the frozen-flux layer do not grow.
 constexpr double kStableFloor = 1e-9;  // 1/t_dyn: round-off of the neutral modes
 TEST(LinearLedoux, KinkModesStable) {
