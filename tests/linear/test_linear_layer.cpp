@@ -237,6 +237,24 @@ TEST(LinearField, DriftUnstableAtFrozenMarginal) {
     EXPECT_GT(tau_s(m, kz, Parity::Even, Flux::Drift, 60), tau_s(m, kz, Parity::Even, Flux::Frozen, 60));
 }
 
+// tau = t_dyn/t_AD sets how far the field slips while the mode grows: from frozen (tau -> 0)
+// to a field that slips freely (tau -> inf, here 100 against 1000), tau s grows monotonically.
+constexpr double kDecoupledTol = 0.01;  // relative, tau s at tau = 100 against tau = 1000
+TEST(LinearField, DriftBetweenFrozenAndDecoupled) {
+  for (double kz : {0.5, 0.9, 1.05}) {
+    LayerModel m = model(1.0);
+    double previous = tau_s(m, kz, Parity::Even, Flux::Frozen, 60);
+    for (double tau : {0.156021, 1.0, 10.0, 100.0}) {
+      m.tau = tau;
+      const double ts = tau_s(m, kz, Parity::Even, Flux::Drift, 60);
+      EXPECT_GT(ts, previous) << kz << " " << tau;
+      previous = ts;
+    }
+    m.tau = 1000;
+    EXPECT_NEAR(tau_s(m, kz, Parity::Even, Flux::Drift, 60) / previous, 1.0, kDecoupledTol) << kz;
+  }
+}
+
 TEST(LinearInput, BadInputRefused) {
   const LayerModel m = model(1);
   EXPECT_THROW(growth_rate(m, 0.0, Parity::Even, Flux::Frozen), std::invalid_argument);
