@@ -2,6 +2,7 @@
 // the thin-sheet limit, convergence in z, the field's stabilisation and the drift.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -252,6 +253,23 @@ TEST(LinearField, DriftBetweenFrozenAndDecoupled) {
     }
     m.tau = 1000;
     EXPECT_NEAR(tau_s(m, kz, Parity::Even, Flux::Drift, 60) / previous, 1.0, kDecoupledTol) << kz;
+  }
+}
+
+// The mode the 2D solver seeds: Re s as growth_rate gives it, drho on the centres, max 1.
+TEST(LinearMode, FastestModeOfTheMagnetisedLayer) {
+  const LayerModel m = LayerModel::from(adl::Params());
+  for (Flux f : {Flux::Frozen, Flux::Drift}) {
+    const Mode mode = fastest_mode(m, 0.4 / m.z_inf(), Parity::Even, f, cells(60));
+    EXPECT_DOUBLE_EQ(mode.growth_rate, growth_rate(m, 0.4 / m.z_inf(), Parity::Even, f, cells(60)));
+    EXPECT_NEAR(mode.frequency, 0.0, 1e-9);  // a real growth rate there
+    ASSERT_EQ(mode.z.size(), 60u);
+    ASSERT_EQ(mode.drho.size(), 60u);
+    double peak = 0;
+    for (double d : mode.drho) peak = std::max(peak, std::abs(d));
+    EXPECT_NEAR(peak, 1.0, 1e-12);
+    EXPECT_GT(mode.drho.front(), 0.5);  // the sausage mode peaks at the mid-plane
+    EXPECT_LT(std::abs(mode.drho.back()), 1e-6);
   }
 }
 
