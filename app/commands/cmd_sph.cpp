@@ -15,6 +15,7 @@
 #include "solver/io/csv.hpp"
 #include "solver/io/hdf5_file.hpp"
 #include "solver/io/particles_io.hpp"
+#include "solver/io/quantities.hpp"
 #include "solver/sph/sph_solver.hpp"
 
 namespace {
@@ -43,7 +44,7 @@ void write_summary_csv(const std::string& summary_path, const std::vector<Row>& 
   io::write_file_atomically(summary_path, f.str());
 }
 
-void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows) {
+void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows, const TildeUnits& u, double a) {
   const double Row::*cols[] = {&Row::t, &Row::t_yr, &Row::steps, &Row::dt, &Row::mass,
                                &Row::flux, &Row::flux_carried, &Row::flux_escaped, &Row::bared,
                                &Row::escaped, &Row::envelope, &Row::com, &Row::rho_c, &Row::B_c,
@@ -52,19 +53,22 @@ void write_summary_h5(io::H5Writer& h5, const std::vector<Row>& rows) {
   for (size_t c = 0; c < sizeof(cols) / sizeof(cols[0]); ++c) {
     std::vector<double> col;
     for (const Row& r : rows) col.push_back(r.*(cols[c]));
-    h5.dataset(std::string("/summary/") + kSummaryNames[c], col, "tilde units (see name)", "summary column");
+    h5.dataset(std::string("/summary/") + kSummaryNames[c], col, io::summary_quantity(kSummaryNames[c], u, a));
   }
 }
 
-void write_bared_events_h5(io::H5Writer& h5, const std::vector<sph::BaredEvent>& events) {
+void write_bared_events_h5(io::H5Writer& h5, const std::vector<sph::BaredEvent>& events,
+                           const TildeUnits& u) {
   if (events.empty()) return;
   h5.group("/bared_events");
   std::vector<double> bt, bz;
-  std::vector<int> bid;
-  for (const auto& e : events) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(int(e.id));
-  h5.dataset("/bared_events/t_tilde", bt, "1 (tilde time)", "time an ion was found bared");
-  h5.dataset("/bared_events/z_tilde", bz, "1 (tilde length)", "where");
-  h5.dataset_int("/bared_events/id", bid, "ion identity");
+  std::vector<long long> bid;
+  for (const auto& e : events) bt.push_back(e.t_tilde), bz.push_back(e.z_tilde), bid.push_back(e.id);
+  h5.dataset("/bared_events/t_tilde", bt,
+             io::Quantity{"1 (tilde units, eq. 15)", "s", u.time, "time an ion was found bared"});
+  h5.dataset("/bared_events/z_tilde", bz,
+             io::Quantity{"1 (tilde units, eq. 15)", "m", u.length, "where the ion was"});
+  h5.dataset_int64("/bared_events/id", bid, io::number("ion identity"));
 }
 
 int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
@@ -102,6 +106,8 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   io::H5Writer h5(o.out_dir + "/sph.h5");
   h5.provenance(o.params, command_line);
   h5.attribute("/provenance", "solver", std::string("sph"));
+  h5.attribute("/provenance", "kind", std::string("particles"));
+  h5.group("/particles");
   for (double t : o.times()) {
     solver.advance_to(t);
     const Diagnostics d = solver.diagnostics();
@@ -110,14 +116,11 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     const sph::ParticleTable ions = solver.ion_table(), neutrals = solver.neutral_table();
     io::write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
     io::write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
-    const std::string g = "/snapshots/t_" + label;
-    h5.group(g);
-    h5.attribute(g, "t_tilde", t);
-    h5.attribute(g, "t_yr", t_yr);
-    h5.attribute(g, "step", double(d.steps));
+    const std::string g = h5.time_group("/particles", rows.size(), o.times().size(), t, t_yr);
+    h5.attribute_int(g, "step", d.steps);
     h5.attribute(g, "limiter", d.limiter);
-    io::write_particles_h5(h5, g + "/ions", ions);
-    io::write_particles_h5(h5, g + "/neutrals", neutrals);
+    io::write_particles_h5(h5, g + "/ions", ions, u);
+    io::write_particles_h5(h5, g + "/neutrals", neutrals, u);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     rows.push_back({t, t_yr, double(d.steps), d.dt, d.get("neutral_mass"), d.get("flux"),
@@ -135,11 +138,11 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     if (pictures.wanted() && o.render.frame_every == 0) draw();
   }
   write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
-  write_summary_h5(h5, rows);
-  write_bared_events_h5(h5, solver.bared_events());
+  write_summary_h5(h5, rows, u, o.params.real("sound_speed"));
+  write_bared_events_h5(h5, solver.bared_events(), u);
   h5.commit();  // built in memory during the run, written atomically now
-  std::printf("sph: wrote %zu snapshots, sph_summary.csv and sph.h5 to %s\n", rows.size(),
-              o.out_dir.c_str());
+  std::printf("sph: wrote the particles at %zu output times, sph_summary.csv and sph.h5 to %s\n",
+              rows.size(), o.out_dir.c_str());
   solver.set_progress_hook(nullptr);
   pictures.finish();
   return 0;

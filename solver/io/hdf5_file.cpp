@@ -3,9 +3,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/csv.hpp"
 
 namespace adl::io {
 
@@ -120,6 +122,58 @@ void H5Writer::dataset_int(const std::string& path, const std::vector<int>& data
   attribute(path, "description", description);
 }
 
+void H5Writer::dataset(const std::string& path, const std::vector<double>& data, const Quantity& q) {
+  dataset(path, data, q.unit, q.description);
+  attribute(path, "si_unit", q.si_unit);
+  attribute(path, "to_si", q.to_si);
+}
+
+void H5Writer::dataset_int64(const std::string& path, const std::vector<long long>& data,
+                             const Quantity& q) {
+  const size_t slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
+  try {
+    hsize_t dims[1] = {data.size()};
+    H5::DataSpace space(1, dims);
+    H5::DataSet ds = file_.createDataSet(path, H5::PredType::NATIVE_LLONG, space);
+    if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_LLONG);
+  } catch (const H5::Exception& e) {
+    fail("cannot write dataset '" + path + "' (" + h5_detail(e) + ")");
+  }
+  attribute(path, "unit", q.unit);
+  attribute(path, "description", q.description);
+  attribute(path, "si_unit", q.si_unit);
+  attribute(path, "to_si", q.to_si);
+}
+
+void H5Writer::dataset_flags(const std::string& path, const std::vector<int>& data,
+                             const std::vector<std::string>& meanings, const std::string& description) {
+  std::vector<long long> wide(data.begin(), data.end());
+  dataset_int64(path, wide, number(description));
+  std::vector<int> codes;
+  std::string words;
+  for (size_t k = 0; k < meanings.size(); ++k) {
+    codes.push_back(int(k));
+    words += (k ? " " : "") + meanings[k];
+  }
+  attribute_ints(path, "flag_values", codes);
+  attribute(path, "flag_meanings", words);
+}
+
+std::string H5Writer::time_group(const std::string& parent, size_t index, size_t count,
+                                 double t_tilde, double t_yr) {
+  int width = 4;
+  for (size_t n = 10000; n < count; n *= 10) ++width;
+  char name[64];
+  std::snprintf(name, sizeof name, "/t_%0*zu", width, index);
+  const std::string g = parent + name;
+  group(g);
+  attribute(g, "t_tilde", t_tilde);
+  attribute(g, "t_yr", t_yr);
+  attribute(g, "time_label", time_label(t_tilde));
+  return g;
+}
+
 void H5Writer::dataset_strings(const std::string& path, const std::vector<std::string>& data,
                                const std::string& description) {
   const size_t slash = path.rfind('/');
@@ -156,6 +210,32 @@ void H5Writer::attribute(const std::string& object, const std::string& name, dou
   }
 }
 
+void H5Writer::attribute_int(const std::string& object, const std::string& name, long long value) {
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::H5Object* obj = open_object(file_, object, g, d);
+    H5::Attribute a = obj->createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace());
+    a.write(H5::PredType::NATIVE_LLONG, &value);
+  } catch (const H5::Exception& e) {
+    fail("cannot write attribute '" + name + "' of '" + object + "' (" + h5_detail(e) + ")");
+  }
+}
+
+void H5Writer::attribute_ints(const std::string& object, const std::string& name,
+                              const std::vector<int>& values) {
+  try {
+    H5::Group g;
+    H5::DataSet d;
+    H5::H5Object* obj = open_object(file_, object, g, d);
+    hsize_t dims[1] = {values.size()};
+    H5::Attribute a = obj->createAttribute(name, H5::PredType::NATIVE_INT, H5::DataSpace(1, dims));
+    if (!values.empty()) a.write(H5::PredType::NATIVE_INT, values.data());
+  } catch (const H5::Exception& e) {
+    fail("cannot write attribute '" + name + "' of '" + object + "' (" + h5_detail(e) + ")");
+  }
+}
+
 void H5Writer::attribute(const std::string& object, const std::string& name,
                          const std::string& value) {
   try {
@@ -176,6 +256,7 @@ void H5Writer::provenance(const Params& params, const std::string& command_line,
   attribute("/provenance", "program", std::string("adlayer"));
   attribute("/provenance", "version", std::string(ADL_VERSION));
   attribute("/provenance", "command_line", command_line);
+  attribute_int("/provenance", "layout_version", kLayoutVersion);
   if (!scene.empty()) attribute("/provenance", "scene", scene);
   group("/parameters");
   const auto& table = param_table();

@@ -9,8 +9,14 @@
 #include <vector>
 
 #include "solver/core/params.hpp"
+#include "solver/io/quantities.hpp"
 
 namespace adl::io {
+
+// /provenance/layout_version of the files this build writes (docs/file-format.md): 2 is the
+// self-describing layout (every dataset with unit, si_unit, to_si, description; integer ids
+// and flags; time groups t_0000, t_0001, ...); files without the attribute are layout 1.
+inline constexpr long long kLayoutVersion = 2;
 
 // The file is built in memory (HDF5's core driver, no backing store) and reaches the disk
 // only in commit(), through write_file_atomically: a full disk, an I/O error or a kill
@@ -32,14 +38,28 @@ class H5Writer {
                const std::string& description);
   void dataset_int(const std::string& path, const std::vector<int>& data,
                    const std::string& description);
+  // The self-describing form: unit, si_unit, to_si and description attributes.
+  void dataset(const std::string& path, const std::vector<double>& data, const Quantity& q);
+  // 64-bit integers (ids, counts) with the four attributes.
+  void dataset_int64(const std::string& path, const std::vector<long long>& data, const Quantity& q);
+  // Small integer codes with their meanings in the CF style: flag_values (the codes) and
+  // flag_meanings (space-separated, one word per code) besides the four attributes.
+  void dataset_flags(const std::string& path, const std::vector<int>& data,
+                     const std::vector<std::string>& meanings, const std::string& description);
   void attribute(const std::string& object, const std::string& name, double value);
+  void attribute_int(const std::string& object, const std::string& name, long long value);
+  void attribute_ints(const std::string& object, const std::string& name, const std::vector<int>& values);
   void attribute(const std::string& object, const std::string& name, const std::string& value);
-  // /provenance: version, command line, scene; /parameters: the whole table.
+  // /provenance: version, command line, layout_version, scene; /parameters: the whole table.
   void provenance(const Params& params, const std::string& command_line,
                   const std::string& scene = "");
   // A dataset of strings (fixed length: the longest + 1, null-terminated); an empty description: none.
   void dataset_strings(const std::string& path, const std::vector<std::string>& data,
                        const std::string& description);
+  // A group of one output time: <parent>/t_<index>, zero-padded to sort (t_0000 ... for up to
+  // 10^4 times, wider beyond), attributes t_tilde, t_yr and time_label (the <T> of the CSV names).
+  std::string time_group(const std::string& parent, size_t index, size_t count, double t_tilde,
+                         double t_yr);
   H5::H5File& file() { return file_; }
   const std::string& path() const { return path_; }
 

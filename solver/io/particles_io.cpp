@@ -6,6 +6,7 @@
 
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/hdf5_file.hpp"
+#include "solver/io/quantities.hpp"
 #include "solver/sph/particle_table.hpp"
 
 namespace adl::io {
@@ -14,20 +15,13 @@ namespace {
 struct Column {
   const char* name;
   const std::vector<double> sph::ParticleTable::*member;
-  const char* unit;
-  const char* description;
 };
+// Units and descriptions: particle_quantity (solver/io/quantities.cpp).
 const Column kColumns[] = {
-    {"z_tilde", &sph::ParticleTable::z, "1 (tilde length, eq. 15)", "position"},
-    {"rho_tilde", &sph::ParticleTable::rho, "1 (tilde density)",
-     "neutral density (neutrals: summation; ions: interpolated at the ion)"},
-    {"B_tilde", &sph::ParticleTable::B, "1 (tilde field)",
-     "magnetic field (ions: frozen-in; neutrals: interpolated from the ions)"},
-    {"vd_tilde", &sph::ParticleTable::vd, "1 (tilde drift velocity)", "ion drift velocity"},
-    {"v_tilde", &sph::ParticleTable::v, "1 (tilde length per tilde time)", "particle velocity"},
-    {"mass", &sph::ParticleTable::mass, "sigma_inf", "particle mass per area"},
-    {"h", &sph::ParticleTable::h, "1 (tilde length)", "smoothing length"},
-    {"rho_i", &sph::ParticleTable::rho_i, "kg/m^3", "ion density, eq. (2)"},
+    {"z_tilde", &sph::ParticleTable::z}, {"rho_tilde", &sph::ParticleTable::rho},
+    {"B_tilde", &sph::ParticleTable::B}, {"vd_tilde", &sph::ParticleTable::vd},
+    {"v_tilde", &sph::ParticleTable::v}, {"mass", &sph::ParticleTable::mass},
+    {"h", &sph::ParticleTable::h},       {"rho_i", &sph::ParticleTable::rho_i},
 };
 }  // namespace
 
@@ -47,15 +41,15 @@ void write_particles_csv(const std::string& path, const sph::ParticleTable& t, d
   write_file_atomically(path, f.str());
 }
 
-void write_particles_h5(H5Writer& h5, const std::string& group, const sph::ParticleTable& t) {
+void write_particles_h5(H5Writer& h5, const std::string& group, const sph::ParticleTable& t,
+                        const TildeUnits& u) {
   h5.group(group);
-  for (const Column& c : kColumns) h5.dataset(group + "/" + c.name, t.*(c.member), c.unit, c.description);
-  for (const auto& [name, values] : t.extra)  // the unit is the name's suffix (T_K: kelvin)
-    h5.dataset(group + "/" + name, values, name.substr(name.rfind('_') + 1),
-               "energy equation: " + name);
-  h5.dataset_int(group + "/flag", t.flag, "0 cloud, 1 boundary, 2 bared, 3 envelope");
-  std::vector<int> id(t.id.begin(), t.id.end());
-  h5.dataset_int(group + "/id", id, "particle identity");
+  for (const Column& c : kColumns) h5.dataset(group + "/" + c.name, t.*(c.member), particle_quantity(c.name, u));
+  for (const auto& [name, values] : t.extra)  // energy equation: the unit is the name's suffix
+    h5.dataset(group + "/" + name, values, thermal_quantity(name));
+  h5.dataset_flags(group + "/flag", t.flag, kFlagMeanings, "particle flag");
+  h5.dataset_int64(group + "/id", std::vector<long long>(t.id.begin(), t.id.end()),
+                   number("particle identity (-1: a boundary particle without one)"));
 }
 
 }  // namespace adl::io

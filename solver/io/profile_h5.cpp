@@ -1,6 +1,7 @@
 #include "solver/io/profile_h5.hpp"
 
 #include "solver/io/hdf5_file.hpp"
+#include "solver/io/quantities.hpp"
 
 namespace adl::io {
 
@@ -10,40 +11,26 @@ void write_profiles_h5(const std::string& path, const std::string& solver,
   H5Writer h5(path);
   h5.provenance(params, command_line);
   h5.attribute("/provenance", "solver", solver);
+  h5.attribute("/provenance", "kind", std::string("profiles"));
   const TildeUnits u = params.tilde_units();
-  struct Field {
-    const char* name;
-    const std::vector<double> Profile::*member;
-    const char* description;
-    const char* si_unit;
-    double to_si;
+  const std::pair<const char*, const std::vector<double> Profile::*> fields[] = {
+      {"z_tilde", &Profile::z},     {"sigma_tilde", &Profile::sigma}, {"rho_tilde", &Profile::rho},
+      {"B_tilde", &Profile::B},     {"vd_tilde", &Profile::vd},       {"v_tilde", &Profile::v},
   };
-  const Field fields[] = {
-      {"z_tilde", &Profile::z, "height above the mid-plane, eq. (15)", "m", u.length},
-      {"sigma_tilde", &Profile::sigma, "column density from the mid-plane / sigma_inf, eq. (8)",
-       "kg/m^2", u.sigma_inf},
-      {"rho_tilde", &Profile::rho, "neutral density, eq. (15)", "kg/m^3", u.density},
-      {"B_tilde", &Profile::B, "magnetic field, eq. (15)", "T", u.B},
-      {"vd_tilde", &Profile::vd, "ion-neutral drift velocity, eq. (15)", "m/s", u.vd},
-      {"v_tilde", &Profile::v, "neutral velocity dz~/dt~", "m/s", u.velocity},
-  };
-  for (const auto& p : profiles) {
-    const std::string g = "/profiles/t_" + time_label(p.t_tilde);
-    h5.group(g);
-    h5.attribute(g, "t_tilde", p.t_tilde);
-    h5.attribute(g, "t_yr", p.t_tilde * u.time / si::yr);
-    for (const auto& f : fields) {
-      const std::string d = g + "/" + f.name;
-      h5.dataset(d, p.*(f.member), "1 (tilde units)", f.description);
-      h5.attribute(d, "si_unit", std::string(f.si_unit));
-      h5.attribute(d, "to_si", f.to_si);
-    }
+  h5.group("/profiles");
+  for (size_t k = 0; k < profiles.size(); ++k) {
+    const Profile& p = profiles[k];
+    const std::string g =
+        h5.time_group("/profiles", k, profiles.size(), p.t_tilde, p.t_tilde * u.time / si::yr);
+    for (const auto& [name, member] : fields) h5.dataset(g + "/" + name, p.*member, profile_quantity(name, u));
+    for (const auto& [name, data] : p.extra) h5.dataset(g + "/" + name, data, thermal_quantity(name));
   }
   h5.group("/summary");
+  const double a = params.real("sound_speed");
   for (size_t c = 0; c < summary.columns.size(); ++c) {
     std::vector<double> col;
     for (const auto& r : summary.rows) col.push_back(r[c]);
-    h5.dataset("/summary/" + summary.columns[c], col, "1 (tilde units)", "summary column");
+    h5.dataset("/summary/" + summary.columns[c], col, summary_quantity(summary.columns[c], u, a));
   }
   h5.commit();
 }

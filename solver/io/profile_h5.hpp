@@ -1,7 +1,8 @@
 #pragma once
-// Profiles of a run in one HDF5 file: /profiles/t_<T>/{z,sigma,rho,B,vd,v}_tilde,
-// each with unit, description, si_unit and to_si (multiply to get SI) attributes;
-// /summary/<column> datasets; provenance and parameters (see hdf5_file.hpp).
+// Profiles of a run in one HDF5 file: /profiles/t_0000, t_0001, ... (attributes t_tilde,
+// t_yr, time_label) with {z,sigma,rho,B,vd,v}_tilde and the energy equation's fields, each
+// with unit, si_unit, to_si (multiply to get SI) and description attributes; /summary/<column>
+// datasets likewise; provenance (kind "profiles") and parameters. docs/file-format.md.
 #include <string>
 #include <vector>
 

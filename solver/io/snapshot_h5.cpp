@@ -6,8 +6,37 @@
 #include <stdexcept>
 
 #include "solver/io/hdf5_file.hpp"
+#include "solver/io/quantities.hpp"
 
 namespace adl::io {
+
+namespace {
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Whole numbers that a double holds exactly (|x| <= 2^53): stored as integers bit-for-bit.
+bool all_whole(const std::vector<double>& v, double lo, double hi) {
+  for (double x : v)
+    if (!(x >= lo && x <= hi) || x != std::floor(x)) return false;
+  return true;
+}
+
+// Flags and ids as integers (flags with their meanings) when they are whole numbers, as the
+// solver writes them; anything else (a forged state) as doubles, so that restore() sees
+// exactly what it was given and refuses it with its own message.
+void write_state_array(H5Writer& h5, const std::string& path, const std::vector<double>& data,
+                       const Quantity& q) {
+  constexpr double k2p53 = 9007199254740992.0;
+  if (ends_with(path, "_flag") && all_whole(data, 0, double(kFlagMeanings.size() - 1))) {
+    h5.dataset_flags(path, std::vector<int>(data.begin(), data.end()), kFlagMeanings, q.description);
+  } else if ((ends_with(path, "_id") || ends_with(path, "_ids")) && all_whole(data, -k2p53, k2p53)) {
+    h5.dataset_int64(path, std::vector<long long>(data.begin(), data.end()), q);
+  } else {
+    h5.dataset(path, data, q);
+  }
+}
+}  // namespace
 
 // Atomic: H5Writer builds the file in memory and commit() writes it under a temporary name
 // in the same folder and renames it, so neither a full disk nor a run killed while writing
@@ -16,12 +45,15 @@ void write_snapshot(const std::string& path, const Snapshot& snap) {
   H5Writer h5(path);
   h5.provenance(snap.params, snap.command_line, snap.scene);
   h5.attribute("/provenance", "kind", std::string("snapshot"));
+  h5.attribute("/provenance", "solver", snap.state.solver);
   h5.group("/state");
   h5.attribute("/state", "solver", snap.state.solver);
   h5.attribute("/state", "units", snap.state.units);
   for (const auto& [name, value] : snap.state.scalars) h5.attribute("/state", name, value);
+  const TildeUnits u = snap.params.tilde_units();
   for (const auto& [name, data] : snap.state.arrays)
-    h5.dataset("/state/" + name, data, snap.state.units, "state array for an exact restart");
+    write_state_array(h5, "/state/" + name, data,
+                      state_quantity(snap.state.solver, name, snap.state.units, u));
   // The log as one dataset of strings (one attribute per entry made writing quadratic in
   // its length); an empty log is no /log at all.
   if (!snap.log.empty()) {
@@ -51,8 +83,28 @@ LogEntry parse_log_entry(const std::string& path, const std::string& where, cons
 }
 }  // namespace
 
+namespace {
+// fd.h5, grid.h5 and sph.h5 (and the sph.h5 of layout 1, whose groups were /snapshots/t_<T>)
+// are outputs at the output times, not states a solver can continue from: say so.
+void refuse_other_outputs(const H5Reader& h5) {
+  if (h5.exists("/state")) return;
+  std::string kind;
+  if (h5.has_attribute("/provenance", "kind")) kind = h5.attribute_string("/provenance", "kind");
+  else if (h5.exists("/snapshots")) kind = "particles";
+  else if (h5.exists("/profiles")) kind = "profiles";
+  if (kind != "particles" && kind != "profiles") return;
+  const std::string solver =
+      h5.has_attribute("/provenance", "solver") ? h5.attribute_string("/provenance", "solver") : "";
+  throw std::runtime_error("HDF5 file '" + h5.path() + "' is not an adlayer snapshot: it is the " +
+                           kind + " output of adlayer " + solver + " at its output times; restore() "
+                           "and --restart take the files that snapshot() writes in a scene or the "
+                           "console (docs/file-format.md)");
+}
+}  // namespace
+
 Snapshot read_snapshot(const std::string& path) {
   H5Reader h5(path);
+  refuse_other_outputs(h5);
   if (!h5.exists("/state") || !h5.has_attribute("/state", "solver"))
     throw std::runtime_error("HDF5 file '" + path + "' is not an adlayer snapshot (no /state)");
   if (h5.is_dataset("/state"))

@@ -1,6 +1,6 @@
 #pragma once
-// Snapshots for exact restarts: /state/<array> datasets and /state scalar attributes
-// of a SolverState, the full parameter table (/parameters), provenance (version,
+// Snapshots for exact restarts: /state/<array> datasets (each with unit, si_unit, to_si and
+// description; flags and ids as integers) and /state scalar attributes of a SolverState, the full parameter table (/parameters), provenance (version,
 // command line, scene) and the log of mid-run changes (/log, a dataset of strings; files
 // before it held one attribute per entry, still read).
 // Layout in docs/file-format.md.
