@@ -7,7 +7,8 @@ build="${1:-$here/build}"
 packages=(cmake g++ make pkg-config libimgui-dev libosmesa6-dev libstb-dev libeigen3-dev
           libhdf5-dev liblua5.4-dev libreadline-dev libgtest-dev libbenchmark-dev
           ffmpeg fonts-dejavu-core clang libclang-rt-14-dev
-          libsdl2-dev xvfb xdotool xauth hdf5-tools tmux libfftw3-dev)
+          libsdl2-dev xvfb xdotool xauth hdf5-tools tmux libfftw3-dev
+          python3-numpy python3-h5py python3-matplotlib splash libxml2-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -64,3 +64,18 @@ if(ADL_CLANGXX AND ADL_CLANG)
 else()
   message(STATUS "clang++ not found: the libFuzzer smoke test of the console is left out")
 endif()
+
+# python/adlayer.py on the binary's files (tests/python; docs/python.md). The system python
+# (Debian's python3-h5py lives there, not in a pyenv or venv one); exit 77 = skipped, with
+# the message "SKIPPED: h5py is missing", where numpy or h5py cannot be imported.
+find_program(ADL_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(ADL_SYSTEM_PYTHON3 python3)
+if(ADL_SYSTEM_PYTHON3)
+  add_test(NAME PythonReader.LoadsEveryFileAgainstTheCsv
+    COMMAND ${ADL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_adlayer.py
+            ${CMAKE_BINARY_DIR}/adlayer ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/python_reader_test)
+  set_tests_properties(PythonReader.LoadsEveryFileAgainstTheCsv PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python/test_adlayer")
+else()
+  message(STATUS "python3 not found: the test of python/adlayer.py is left out")
+endif()
