@@ -8,7 +8,8 @@
     adlayer.quicklook("out/fig2/fd.h5", "fd.png")
 
 Needs numpy; HDF5 files need h5py (Debian python3-h5py); quicklook needs matplotlib.
-Run as a script: `python3 python/adlayer.py info FILE` or `... quicklook FILE OUT.png`.
+Run as a script: `python3 python/adlayer.py info FILE`, `... quicklook FILE OUT.png` or
+`... splash sph.h5|SNAPSHOT OUT_DIR` (files for splash, docs/splash.md).
 """
 from __future__ import annotations
 
@@ -324,6 +325,55 @@ def quicklook(path, out_png: str) -> str:
     return out_png
 
 
+SPLASH_COLUMNS = ["x", "v", "h", "m", "rho", "B", "vd", "ion_density", "itype", "flag", "id"]
+_SPLASH_FROM_TABLE = ["z_tilde", "v_tilde", "h", "mass", "rho_tilde", "B_tilde", "vd_tilde", "rho_i"]
+_SPLASH_FROM_STATE = {"neutrals": ["n_z", "n_v", "n_h", "n_mass", "n_rho", "n_B", "n_vd", "n_rho_i"],
+                      "ions": ["i_z", "i_v", "i_h", "i_mass", "i_rho_n", "i_B", "i_vd", "i_rho_i"]}
+
+
+def _write_splash_csv(path, t, note, species_columns):
+    lines = [f"# {t:.10e} {note}", ",".join(SPLASH_COLUMNS)]
+    for itype, (cols, flag, ids) in enumerate(species_columns, start=1):
+        for k in range(len(flag)):
+            lines.append(",".join([f"{c[k]:.10g}" for c in cols] + [str(itype), str(int(flag[k])), str(int(ids[k]))]))
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+
+def to_splash(path, out_dir) -> list:
+    """sph.h5 (either layout) or an sph snapshot as splash's csv files in out_dir (the form
+    adlayer sph writes to DIR/splash/, docs/splash.md): one sph_<index>.csv per output time,
+    neutrals itype 1, ions itype 2. A snapshot's columns stay in the solver's code units.
+    Returns the files written."""
+    run = load(path)
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    if run.kind == "particles":
+        width = max(4, len(str(max(len(run.frames) - 1, 0))))
+        for k, fr in enumerate(run.frames):
+            out = os.path.join(out_dir, f"sph_{k:0{width}d}.csv")
+            species = [fr.species[s] for s in ("neutrals", "ions")]
+            _write_splash_csv(out, fr.t_tilde, f"t~ (adlayer sph: t_yr={fr.t_yr:.10g}; tilde units, eq. 15; "
+                              "itype 1 neutrals, 2 ions)",
+                              [([q[n].data for n in _SPLASH_FROM_TABLE], q["flag"].data, q["id"].data)
+                               for q in species])
+            written.append(out)
+    elif run.kind == "snapshot" and run.solver == "sph":
+        st = run.state
+        out = os.path.join(out_dir, "sph_0000.csv")
+        _write_splash_csv(out, float(run.times()[0]), "t~ (adlayer sph snapshot; columns in code units: [l] = 200 AU, "
+                          "[t] = 1e3 yr, G = mu0 = 1; itype 1 neutrals, 2 ions)",
+                          [([st[n].data for n in _SPLASH_FROM_STATE[s]], st[p + "_flag"].data, st[p + "_id"].data)
+                           for s, p in (("neutrals", "n"), ("ions", "i"))])
+        written.append(out)
+    else:
+        raise ValueError(f"{path}: splash shows SPH particles; this is a {run.solver} {run.kind} file")
+    with open(os.path.join(out_dir, "splash.defaults"), "w") as fh:  # as adlayer sph writes it
+        fh.write("&dataopts\n/\n&plotopts\n iplotpartoftype = T, T,\n imarktype = 1, 4,\n"
+                 " idefaultcolourtype = 2, 4,\n/\n")
+    return written
+
+
 def _info(path: str) -> None:
     run = load(path)
     print(f"{path}: {run.solver} {run.kind}, layout {run.layout_version}, times {run.times().tolist()}")
@@ -341,5 +391,7 @@ if __name__ == "__main__":
         _info(sys.argv[2])
     elif len(sys.argv) == 4 and sys.argv[1] == "quicklook":
         print(quicklook(sys.argv[2], sys.argv[3]))
+    elif len(sys.argv) == 4 and sys.argv[1] == "splash":
+        print("\n".join(to_splash(sys.argv[2], sys.argv[3])))
     else:
-        sys.exit("usage: adlayer.py info FILE | adlayer.py quicklook FILE OUT.png")
+        sys.exit("usage: adlayer.py info FILE | quicklook FILE OUT.png | splash SPH_FILE OUT_DIR")

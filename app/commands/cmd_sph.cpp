@@ -1,8 +1,10 @@
 // adlayer sph: two-fluid SPH of the layer (paper section 3, Fig. 3).
 // Writes per output time DIR/sph_ions_t<T>.csv and DIR/sph_neutrals_t<T>.csv, then
-// DIR/sph_summary.csv and DIR/sph.h5 (the same data with units).
+// DIR/sph_summary.csv and DIR/sph.h5 (the same data with units); DIR/splash/sph_<index>.csv
+// per output time for splash (docs/splash.md).
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +18,7 @@
 #include "solver/io/hdf5_file.hpp"
 #include "solver/io/particles_io.hpp"
 #include "solver/io/quantities.hpp"
+#include "solver/io/splash_io.hpp"
 #include "solver/sph/sph_solver.hpp"
 
 namespace {
@@ -103,6 +106,9 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
       if (++steps_seen % o.render.frame_every == 0) draw();
     });
   std::vector<Row> rows;
+  const std::string splash_dir = o.out_dir + "/splash";  // docs/splash.md
+  std::filesystem::create_directories(splash_dir);
+  io::write_splash_defaults(splash_dir);
   io::H5Writer h5(o.out_dir + "/sph.h5");
   h5.provenance(o.params, command_line);
   h5.attribute("/provenance", "solver", std::string("sph"));
@@ -116,6 +122,8 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
     const sph::ParticleTable ions = solver.ion_table(), neutrals = solver.neutral_table();
     io::write_particles_csv(o.out_dir + "/sph_ions_t" + label + ".csv", ions, t, t_yr, d.steps);
     io::write_particles_csv(o.out_dir + "/sph_neutrals_t" + label + ".csv", neutrals, t, t_yr, d.steps);
+    io::write_splash_csv(splash_dir + "/sph_" + io::time_index(rows.size(), o.times().size()) + ".csv",
+                         neutrals, ions, t, t_yr, d.steps);
     const std::string g = h5.time_group("/particles", rows.size(), o.times().size(), t, t_yr);
     h5.attribute_int(g, "step", d.steps);
     h5.attribute(g, "limiter", d.limiter);
@@ -141,8 +149,8 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   write_summary_h5(h5, rows, u, o.params.real("sound_speed"));
   write_bared_events_h5(h5, solver.bared_events(), u);
   h5.commit();  // built in memory during the run, written atomically now
-  std::printf("sph: wrote the particles at %zu output times, sph_summary.csv and sph.h5 to %s\n",
-              rows.size(), o.out_dir.c_str());
+  std::printf("sph: wrote the particles at %zu output times, sph_summary.csv, sph.h5 and "
+              "splash/sph_*.csv to %s\n", rows.size(), o.out_dir.c_str());
   solver.set_progress_hook(nullptr);
   pictures.finish();
   return 0;

@@ -25,6 +25,14 @@ std::string time_label(double t) {
   return buf;
 }
 
+std::string time_index(size_t index, size_t count) {
+  int width = 4;
+  for (size_t n = 10000; n < count; n *= 10) ++width;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%0*zu", width, index);
+  return buf;
+}
+
 void write_profile_csv(const std::string& path, const Profile& p, const TildeUnits& u) {
   auto f = text_buffer();
   f << "# t_tilde=" << p.t_tilde << " t_yr=" << p.t_tilde * u.time / si::yr << "\n";

@@ -25,5 +25,9 @@ const std::vector<double> column(const Table& t, const std::string& name);
 
 // "0.5" -> "0.5", "20" -> "20": the <T> of file names such as fd_t<T>.csv.
 std::string time_label(double t_tilde);
+// "0000", "0001", ...: the index of an output time among `count`, zero-padded so that names
+// sort as the times do (four digits up to 10^4 times, wider beyond): t_0000 in the HDF5
+// files, splash/sph_0000.csv.
+std::string time_index(size_t index, size_t count);
 
 }  // namespace adl::io

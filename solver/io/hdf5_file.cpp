@@ -162,11 +162,7 @@ void H5Writer::dataset_flags(const std::string& path, const std::vector<int>& da
 
 std::string H5Writer::time_group(const std::string& parent, size_t index, size_t count,
                                  double t_tilde, double t_yr) {
-  int width = 4;
-  for (size_t n = 10000; n < count; n *= 10) ++width;
-  char name[64];
-  std::snprintf(name, sizeof name, "/t_%0*zu", width, index);
-  const std::string g = parent + name;
+  const std::string g = parent + "/t_" + time_index(index, count);
   group(g);
   attribute(g, "t_tilde", t_tilde);
   attribute(g, "t_yr", t_yr);

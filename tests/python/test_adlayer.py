@@ -91,6 +91,15 @@ for species in ("ions", "neutrals"):
 ions_csv = adlayer.load(os.path.join(work, "sph_ions_t0.5.csv"))
 check(ions_csv.frames[0]["ions"]["B_tilde"].si_unit == "T", "load(sph_ions_t0.5.csv) B_tilde has si_unit T")
 
+# to_splash(sph.h5) writes what adlayer sph wrote to splash/ (the same numbers, 10 digits)
+conv = adlayer.to_splash(os.path.join(work, "sph.h5"), os.path.join(work, "splash_from_h5"))
+check([os.path.basename(c) for c in conv] == ["sph_0000.csv", "sph_0001.csv"], f"to_splash wrote {conv}")
+for c in conv:
+    mine = np.genfromtxt(c, delimiter=",", names=True, skip_header=1)
+    theirs = np.genfromtxt(os.path.join(work, "splash", os.path.basename(c)), delimiter=",", names=True, skip_header=1)
+    for name in mine.dtype.names:
+        close(mine[name], theirs[name], RTOL, f"to_splash {os.path.basename(c)} {name} = adlayer sph's")
+
 # a snapshot: the state with units
 snap = adlayer.load(os.path.join(work, "snap.h5"))
 check(snap.kind == "snapshot" and snap.solver == "fd", f"snap.h5 is an fd snapshot ({snap.kind})")
