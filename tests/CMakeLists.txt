@@ -76,8 +76,15 @@ if(ADL_SYSTEM_PYTHON3)
             ${CMAKE_BINARY_DIR}/adlayer ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/python_reader_test)
   set_tests_properties(PythonReader.LoadsEveryFileAgainstTheCsv PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python/test_adlayer")
+  # the XDMF sidecars: xmllint against tests/xdmf/Xdmf.dtd, read back with h5py (skipped
+  # without xmllint, Debian libxml2-utils)
+  add_test(NAME XdmfSidecars.ValidAndReadBackAgainstTheHdf5
+    COMMAND ${ADL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xdmf.py
+            ${CMAKE_BINARY_DIR}/adlayer ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/xdmf_test)
+  set_tests_properties(XdmfSidecars.ValidAndReadBackAgainstTheHdf5 PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python/test_xdmf")
 else()
-  message(STATUS "python3 not found: the test of python/adlayer.py is left out")
+  message(STATUS "python3 not found: the tests of python/adlayer.py and the XDMF sidecars are left out")
 endif()
 # splash's PNGs are read with stb_image (tests/app/test_files_splash.cpp)
 target_link_libraries(test_files_splash PRIVATE PkgConfig::STB)

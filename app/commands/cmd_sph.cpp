@@ -1,7 +1,7 @@
 // adlayer sph: two-fluid SPH of the layer (paper section 3, Fig. 3).
 // Writes per output time DIR/sph_ions_t<T>.csv and DIR/sph_neutrals_t<T>.csv, then
 // DIR/sph_summary.csv and DIR/sph.h5 (the same data with units); DIR/splash/sph_<index>.csv
-// per output time for splash (docs/splash.md).
+// per output time for splash (docs/splash.md); DIR/sph.xmf, the XDMF sidecar (ParaView, VisIt).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +19,7 @@
 #include "solver/io/particles_io.hpp"
 #include "solver/io/quantities.hpp"
 #include "solver/io/splash_io.hpp"
+#include "solver/io/xdmf.hpp"
 #include "solver/sph/sph_solver.hpp"
 
 namespace {
@@ -149,8 +150,9 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   write_summary_h5(h5, rows, u, o.params.real("sound_speed"));
   write_bared_events_h5(h5, solver.bared_events(), u);
   h5.commit();  // built in memory during the run, written atomically now
-  std::printf("sph: wrote the particles at %zu output times, sph_summary.csv, sph.h5 and "
-              "splash/sph_*.csv to %s\n", rows.size(), o.out_dir.c_str());
+  io::write_xdmf_sidecar(o.out_dir + "/sph.h5");  // sph.xmf, for ParaView/VisIt
+  std::printf("sph: wrote the particles at %zu output times, sph_summary.csv, sph.h5, sph.xmf "
+              "and splash/sph_*.csv to %s\n", rows.size(), o.out_dir.c_str());
   solver.set_progress_hook(nullptr);
   pictures.finish();
   return 0;

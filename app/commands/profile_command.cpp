@@ -9,6 +9,7 @@
 #include "app/session/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
+#include "solver/io/xdmf.hpp"
 
 namespace adl::app {
 
@@ -62,8 +63,9 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
   io::write_table_csv(o.out_dir + "/" + c.solver + "_summary.csv", summary);
   io::write_profiles_h5(o.out_dir + "/" + c.solver + ".h5", c.solver, profiles, summary, o.params,
                         command_line);
-  std::printf("%s: wrote %zu profiles, %s_summary.csv and %s.h5 to %s\n", c.solver.c_str(),
-              profiles.size(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
+  io::write_xdmf_sidecar(o.out_dir + "/" + c.solver + ".h5");  // for ParaView/VisIt
+  std::printf("%s: wrote %zu profiles, %s_summary.csv, %s.h5 and %s.xmf to %s\n", c.solver.c_str(),
+              profiles.size(), c.solver.c_str(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
   pictures.finish();
   return 0;
 }

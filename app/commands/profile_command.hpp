@@ -1,6 +1,7 @@
 #pragma once
 // The run commands of the profile solvers (fd, grid): one loop over the output times that
-// writes <solver>_t<T>.csv, <solver>_summary.csv, <solver>.h5 and, when asked, frames,
+// writes <solver>_t<T>.csv, <solver>_summary.csv, <solver>.h5, its XDMF sidecar <solver>.xmf
+// and, when asked, frames,
 // the last PNG and a movie (--frames/--png/--movie).
 #include <functional>
 #include <string>

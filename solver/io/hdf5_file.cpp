@@ -337,6 +337,22 @@ std::vector<double> H5Reader::dataset(const std::string& p) const {
   }
 }
 
+H5Reader::DatasetInfo H5Reader::dataset_info(const std::string& p) const {
+  if (!is_dataset(p)) fail("missing dataset '" + p + "'");
+  try {
+    H5::DataSet ds = file_.openDataSet(p);
+    const H5T_class_t cls = ds.getTypeClass();
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("dataset '" + p + "' is not numeric");
+    DatasetInfo info;
+    info.size = size_t(checked_extent(ds, p));
+    info.integer = cls == H5T_INTEGER;
+    info.bytes = ds.getDataType().getSize();
+    return info;
+  } catch (const H5::Exception&) {
+    fail("cannot inspect dataset '" + p + "'");
+  }
+}
+
 std::vector<std::string> H5Reader::dataset_strings(const std::string& p) const {
   if (!exists(p)) fail("missing dataset '" + p + "'");
   try {

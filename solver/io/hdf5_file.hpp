@@ -80,6 +80,13 @@ class H5Reader {
   std::vector<double> dataset(const std::string& path) const;
   std::vector<std::string> dataset_strings(const std::string& path) const;
   bool is_dataset(const std::string& path) const;
+  // A one-dimensional numeric dataset's length and element type (for the XDMF sidecars).
+  struct DatasetInfo {
+    size_t size = 0;
+    bool integer = false;
+    size_t bytes = 0;  // per element
+  };
+  DatasetInfo dataset_info(const std::string& path) const;
   double attribute_double(const std::string& object, const std::string& name) const;
   std::string attribute_string(const std::string& object, const std::string& name) const;
   bool has_attribute(const std::string& object, const std::string& name) const;
