@@ -320,7 +320,7 @@ def quicklook(path, out_png: str) -> str:
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     fig.suptitle(f"{os.path.basename(run.path)}: {run.solver} {run.kind}")
-    fig.savefig(out_png, dpi=100)
+    _atomically(out_png, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
     plt.close(fig)
     return out_png
 
@@ -331,13 +331,30 @@ _SPLASH_FROM_STATE = {"neutrals": ["n_z", "n_v", "n_h", "n_mass", "n_rho", "n_B"
                       "ions": ["i_z", "i_v", "i_h", "i_mass", "i_rho_n", "i_B", "i_vd", "i_rho_i"]}
 
 
+def _atomically(path, write):
+    """write(temporary) then rename: a failure leaves the previous file (as adlayer does)."""
+    tmp = f"{path}.tmp-{os.getpid()}"
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def _write_text(path, text):
+    def write(tmp):
+        with open(tmp, "w") as fh:
+            fh.write(text)
+    _atomically(path, write)
+
+
 def _write_splash_csv(path, t, note, species_columns):
     lines = [f"# {t:.10e} {note}", ",".join(SPLASH_COLUMNS)]
     for itype, (cols, flag, ids) in enumerate(species_columns, start=1):
         for k in range(len(flag)):
             lines.append(",".join([f"{c[k]:.10g}" for c in cols] + [str(itype), str(int(flag[k])), str(int(ids[k]))]))
-    with open(path, "w") as fh:
-        fh.write("\n".join(lines) + "\n")
+    _write_text(path, "\n".join(lines) + "\n")
 
 
 def to_splash(path, out_dir) -> list:
@@ -368,9 +385,9 @@ def to_splash(path, out_dir) -> list:
         written.append(out)
     else:
         raise ValueError(f"{path}: splash shows SPH particles; this is a {run.solver} {run.kind} file")
-    with open(os.path.join(out_dir, "splash.defaults"), "w") as fh:  # as adlayer sph writes it
-        fh.write("&dataopts\n/\n&plotopts\n iplotpartoftype = T, T,\n imarktype = 1, 4,\n"
-                 " idefaultcolourtype = 2, 4,\n/\n")
+    _write_text(os.path.join(out_dir, "splash.defaults"),  # as adlayer sph writes it
+                "&dataopts\n/\n&plotopts\n iplotpartoftype = T, T,\n imarktype = 1, 4,\n"
+                " idefaultcolourtype = 2, 4,\n/\n")
     return written
 
 
