@@ -44,8 +44,10 @@ shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 run("fd", "--times", "0,1,5", "--set", "fd_points=300", "--out", work)
 run("sph", "--times", "0.2,0.5", "--set", "sph_particles=200", "--out", work)
+run("grid", "--times", "0.05,0.1", "--set", "grid_points=60", "--out", work)
 with open(os.path.join(work, "snap.lua"), "w") as f:
-    f.write("set('fd_points', 300)\nsolver('fd')\nadvance_to(1)\nsnapshot('snap.h5')\n")
+    f.write("set('fd_points', 300)\nsolver('fd')\nadvance_to(1)\nsnapshot('snap.h5')\n"
+            "set('sph_particles', 200)\nsolver('sph')\nadvance_to(0.2)\nsnapshot('snap_sph.h5')\n")
 run("run", os.path.join(work, "snap.lua"), "--out", work)
 # the CSV is written with 10 significant digits: that is the tolerance of every comparison
 RTOL = 1e-9
@@ -107,6 +109,27 @@ close(snap.times(), [1.0], 1e-12, "times(snap.h5) = [1]")
 check(snap.state["phi"].si_unit == "T m^3/kg" and len(snap.state["phi"]) == 300, "phi: 300 values in T m^3/kg")
 # phi = B~/rho~: the snapshot's phi equals B/rho of fd.h5 at t~ = 1 (same run, same parameters)
 close(snap.state["phi"].data, frame["B_tilde"].data / frame["rho_tilde"].data, 1e-9, "snapshot phi = B~/rho~")
+
+# grid.h5 against grid_t0.1.csv
+grid = adlayer.load(os.path.join(work, "grid.h5"))
+gcsv = np.genfromtxt(os.path.join(work, "grid_t0.1.csv"), delimiter=",", names=True, skip_header=1)
+check(grid.solver == "grid" and list(grid.times()) == [0.05, 0.1], f"grid.h5 times {list(grid.times())}")
+close(grid.frames[1]["B_tilde"].si(), gcsv["B_nT"] * 1e-9, RTOL, "grid.h5 B_tilde * to_si = grid_t0.1.csv B_nT * 1e-9")
+
+# an sph snapshot: its time, its arrays in code units with their SI factors, as splash files
+ssph = adlayer.load(os.path.join(work, "snap_sph.h5"))
+close(ssph.times(), [0.2], 1e-12, "times(snap_sph.h5) = [0.2]")
+check(ssph.state["n_z"].si_unit == "m" and ssph.state["n_id"].data.dtype.kind == "i", "n_z in m, n_id integers")
+conv = adlayer.to_splash(os.path.join(work, "snap_sph.h5"), os.path.join(work, "splash_from_snapshot"))
+sp = np.genfromtxt(conv[0], delimiter=",", names=True, skip_header=1)
+nn = len(ssph.state["n_z"])
+close(sp["x"][:nn], ssph.state["n_z"].data, RTOL, "to_splash(snapshot) x of the neutrals = n_z")
+check(np.array_equal(sp["itype"], np.r_[np.ones(nn), 2 * np.ones(len(ssph.state["i_z"]))]), "itype 1 then 2")
+try:
+    adlayer.to_splash(os.path.join(work, "fd.h5"), os.path.join(work, "nothing"))
+    check(False, "to_splash(fd.h5) is refused")
+except ValueError as e:
+    check("splash shows SPH particles" in str(e), f"to_splash(fd.h5) is refused: {e}")
 
 # not an adlayer file: a clear error naming it
 bogus = os.path.join(work, "bogus.txt")
