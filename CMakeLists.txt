@@ -66,7 +66,7 @@ function(adl_module_link module)
     target_link_libraries(adl_${module} PUBLIC ${ARGN})
   endif()
 endfunction()
-adl_module_link(sph2d PkgConfig::FFTW3 Eigen3::Eigen)
+adl_module_link(sph2d adl_linear PkgConfig::FFTW3 Eigen3::Eigen)  # the eigenmode seed
 adl_module_link(linear Eigen3::Eigen)
 
 # OpenMP on the SPH's per-particle (gather) loops; each particle's sum keeps its order, so

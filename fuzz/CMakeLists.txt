@@ -14,7 +14,9 @@ find_package(Threads REQUIRED)
 file(GLOB core CONFIGURE_DEPENDS ${ADL_ROOT}/solver/core/*.cpp ${ADL_ROOT}/solver/numerics/*.cpp
      ${ADL_ROOT}/solver/physics/*.cpp
      ${ADL_ROOT}/solver/io/*.cpp ${ADL_ROOT}/solver/fd/*.cpp ${ADL_ROOT}/solver/grid/*.cpp
-     ${ADL_ROOT}/solver/sph/*.cpp)
+     ${ADL_ROOT}/solver/sph/*.cpp ${ADL_ROOT}/solver/sph2d/*.cpp ${ADL_ROOT}/solver/linear/*.cpp)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.3 REQUIRED CONFIG)
 # The session (Run, the Lua API, its pictures) with what it draws with; the sandbox never
 # draws (frame() and movie_start() are disabled there).
 file(GLOB session CONFIGURE_DEPENDS ${ADL_ROOT}/app/session/*.cpp ${ADL_ROOT}/app/pictures/*.cpp
@@ -25,13 +27,13 @@ add_library(fuzz_core OBJECT ${core})
 target_include_directories(fuzz_core PUBLIC ${ADL_ROOT})
 target_compile_definitions(fuzz_core PUBLIC ADL_VERSION="fuzz")
 target_compile_options(fuzz_core PRIVATE -O1 -g ${flags})
-target_link_libraries(fuzz_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5)
+target_link_libraries(fuzz_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 Eigen3::Eigen)
 add_executable(fuzz_console fuzz_console.cpp $<TARGET_OBJECTS:fuzz_core> ${session} ${ADL_ROOT}/app/cli.cpp)
 target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
 target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz" GL_GLEXT_PROTOTYPES)
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_console PRIVATE ${flags})
-target_link_libraries(fuzz_console PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::LUA
+target_link_libraries(fuzz_console PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 PkgConfig::LUA
                       PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
 
 # The snapshot reader and the solvers' restore on hostile files (issue 20).
@@ -40,4 +42,4 @@ target_include_directories(fuzz_snapshot PRIVATE ${ADL_ROOT})
 target_compile_definitions(fuzz_snapshot PRIVATE ADL_VERSION="fuzz")
 target_compile_options(fuzz_snapshot PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_snapshot PRIVATE ${flags})
-target_link_libraries(fuzz_snapshot PRIVATE hdf5::hdf5_cpp hdf5::hdf5 Threads::Threads)
+target_link_libraries(fuzz_snapshot PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 Threads::Threads)

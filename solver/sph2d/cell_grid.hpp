@@ -16,6 +16,9 @@ class CellGrid {
   // Bins n particles (x in [0, lx)) in cells of about cell_size; h is kept for the bands' reach.
   void build(const double* x, const double* z, const double* h, size_t n, double lx,
              double cell_size);
+  // The bands' reach from the particles' smoothing lengths now (after h has changed; the
+  // binning stays): a symmetric search must see every b with r_ab < 2 h_b.
+  void refresh_reach(const double* h, size_t n);
   double lx() const { return lx_; }
   double max_h() const { return max_h_; }
 

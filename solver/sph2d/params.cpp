@@ -10,6 +10,7 @@ std::vector<ParamSpec> sph2d_param_specs() {
   using K = ParamKind;
   using sph2d::Parity;
   using sph2d::Perturbation;
+  using sph2d::ModeShape;
   return {
       {"sph2d_particles", "1", K::Integer, 16384, 512, 4000000,
        "particles of the 2D layer, ions and neutrals together (half each)", "sph2d"},
@@ -32,8 +33,16 @@ std::vector<ParamSpec> sph2d_param_specs() {
                           "perturbed) or odd (kink, the layer bent)",
                           "sph2d"),
       {"sph2d_amplitude", "1", K::Real, 1e-3, 0.0, 0.3,
-       "amplitude of the perturbation: relative surface-density amplitude (even) or "
-       "displacement in z / z_inf (odd); noise: rms relative amplitude", "sph2d"},
+       "amplitude of the perturbation: relative density amplitude at the mid-plane (even) or "
+       "displacement in z / z_inf (odd); noise: rms relative surface-density amplitude",
+       "sph2d"},
+      choice_spec<ModeShape>(
+          "sph2d_mode_shape", ModeShape::Eigen,
+          {{ModeShape::Eigen, "eigen"}, {ModeShape::Uniform, "uniform"}},
+          "z-profile of an even mode's density perturbation: eigen = the fastest eigenmode of "
+          "adlayer linear at this k (frozen flux or drift as sph_drift), uniform = the same "
+          "relative amplitude at every z",
+          "sph2d"),
       {"sph2d_seed", "1", K::Integer, 1, 0, 2147483647,
        "seed of the noise perturbation (the same seed gives the same layer)", "sph2d"},
       {"sph2d_mesh_x", "1", K::Integer, 128, 8, 8192,

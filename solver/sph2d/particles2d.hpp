@@ -30,11 +30,12 @@ struct Ions2d {
   std::vector<double> fx, fz;              // magnetic force on the ion's volume, -grad B^2 V
   std::vector<double> vdx, vdz;            // drift, eq. (24) in vector form
   std::vector<double> shepard;             // sum of the neutral volumes' kernel weights
+  std::vector<double> covering;            // neutrals whose own kernel (2 h_n) reaches the ion
   std::vector<long> id;
   size_t size() const { return x.size(); }
   void resize(size_t n) {
     for (auto* v : {&x, &z, &flux, &B, &h, &omega, &rho_n, &rho_i, &vnx, &vnz, &fx, &fz, &vdx,
-                    &vdz, &shepard})
+                    &vdz, &shepard, &covering})
       v->assign(n, 0.0);
     id.assign(n, 0);
   }

@@ -23,6 +23,7 @@ Sph2dConfig Sph2dConfig::from(const Params& p) {
   c.mode = int(p.integer("sph2d_mode"));
   c.parity = p.choice_as<Parity>("sph2d_parity");
   c.amplitude = p.real("sph2d_amplitude");
+  c.mode_shape = p.choice_as<ModeShape>("sph2d_mode_shape");
   c.seed = std::uint64_t(p.integer("sph2d_seed"));
   c.mesh_x = int(p.integer("sph2d_mesh_x"));
   c.mesh_z = int(p.integer("sph2d_mesh_z"));

@@ -17,6 +17,7 @@ namespace adl::sph2d {
 
 enum class Perturbation { None, Mode, Noise };
 enum class Parity { Even, Odd };
+enum class ModeShape { Eigen, Uniform };
 
 struct Sph2dConfig {
   long particles = 16384;  // ions + neutrals
@@ -29,6 +30,7 @@ struct Sph2dConfig {
   Perturbation perturbation = Perturbation::None;
   int mode = 1;
   Parity parity = Parity::Even;
+  ModeShape mode_shape = ModeShape::Eigen;
   double amplitude = 1e-3;
   std::uint64_t seed = 1;
   int mesh_x = 128, mesh_z = 128;

@@ -9,22 +9,27 @@
 
 namespace adl::sph2d {
 
-// The magnetic pressure B^2 (layer units) on the ions, in the symmetric grad-h form with the
-// flux as the "mass" and B as the "density": F_a = -Phi_a sum_b Phi_b [grad W(h_a) / Omega_a +
-// grad W(h_b) / Omega_b] (P / B^2 = 1), the force on ion a's volume Phi_a / B_a, pairwise
-// antisymmetric. The drift (eq. 24 in vector form): v_d = tau f / (2 rho_n rho_i'), f = F B / Phi.
+// The magnetic pressure P = B^2 (layer units) on the ions, in the symmetric grad-h form with
+// the flux as the "mass" and B as the "density", less the envelope's P_s (it holds the
+// surface field as the removed envelope did): F_a = -Phi_a sum_b Phi_b [(P_a - P_s) /
+// (Omega_a B_a^2) grad W(h_a) + (P_b - P_s) / (Omega_b B_b^2) grad W(h_b)], the force on ion
+// a's volume Phi_a / B_a, pairwise antisymmetric. The drift (eq. 24 in vector form): v_d = tau f / (2 rho_n rho_i'), f = F B / Phi.
 void Sph2dSolver::magnetic_force_and_drift() {
   [[maybe_unused]] const int adl_threads = cfg_.threads;
   const long n = long(i_.size());
+  const double ps = pb_surface_;
+  auto weight = [&](size_t b) {
+    const double B = i_.B[b];
+    return (B * B - ps) / (i_.omega[b] * B * B);
+  };
   ADL_PARALLEL_FOR
   for (long a = 0; a < n; ++a) {
     double fx = 0, fz = 0;
-    const double ha = i_.h[a], inv_omega_a = 1.0 / i_.omega[a];
+    const double ha = i_.h[a], wa = weight(size_t(a));
     grid_i_.for_each_near(i_.x[a], i_.z[a], ha, true, [&](size_t b, double dx, double dz, double r2) {
       if (r2 <= 0.0) return;
       const double r = std::sqrt(r2);
-      const double g = kernel2d_terms(r, ha).f * inv_omega_a +
-                       kernel2d_terms(r, i_.h[b]).f / i_.omega[b];
+      const double g = kernel2d_terms(r, ha).f * wa + kernel2d_terms(r, i_.h[b]).f * weight(b);
       fx -= i_.flux[b] * g * dx;
       fz -= i_.flux[b] * g * dz;
     });

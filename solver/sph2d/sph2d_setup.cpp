@@ -2,10 +2,12 @@
 // of equal-mass particles; a damped relaxation with the flux frozen; then the perturbation.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <stdexcept>
 
 #include "solver/core/params.hpp"
+#include "solver/linear/linear_layer.hpp"
 #include "solver/physics/layer.hpp"
 #include "solver/sph2d/slab_gravity.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
@@ -35,6 +37,30 @@ std::vector<Row> lattice_rows(const Sph2dConfig& c, double m) {
     sigma += band;
   }
   return rows;
+}
+
+// The relative density f(|z|) = drho / rho0 of the fastest even eigenmode at k (adlayer
+// linear), normalised to 1 at the mid-plane; uniform: f = 1.
+std::function<double(double)> even_mode_shape(const Sph2dConfig& c) {
+  if (c.mode_shape == ModeShape::Uniform) return [](double) { return 1.0; };
+  linear::LayerModel model;
+  model.alpha0 = c.alpha0;
+  model.tau = c.tau;
+  model.eps = c.eps;
+  const linear::Mode mode = linear::fastest_mode(model, c.k_mode(), linear::Parity::Even,
+                                                 c.drift ? linear::Flux::Drift : linear::Flux::Frozen);
+  std::vector<double> z = mode.z, f(mode.z.size());
+  for (size_t j = 0; j < z.size(); ++j) f[j] = mode.drho[j] / layer::initial_rho(z[j], c.alpha0);
+  const double f0 = f.front();
+  for (double& v : f) v /= f0;
+  return [z, f](double zz) {
+    zz = std::abs(zz);
+    if (zz <= z.front()) return f.front();
+    if (zz >= z.back()) return f.back();
+    const size_t j = size_t(std::upper_bound(z.begin(), z.end(), zz) - z.begin());
+    const double w = (zz - z[j - 1]) / (z[j] - z[j - 1]);
+    return (1 - w) * f[j - 1] + w * f[j];
+  };
 }
 
 }  // namespace
@@ -91,9 +117,10 @@ void Sph2dSolver::place_lattice() {
       }
     sigma_top += double(r.n) * m / cfg_.lx;
   }
-  // the envelope's total pressure rho + B^2 = (1 + alpha0) rho at the lattice's top
+  // the envelope's pressures at the lattice's top: gas rho, magnetic B^2 = alpha0 rho
   const double z_top = cfg_.z_inf * std::atanh(sigma_top);
-  p_surface_ = (1.0 + cfg_.alpha0) * layer::initial_rho(z_top, cfg_.alpha0);
+  p_surface_ = layer::initial_rho(z_top, cfg_.alpha0);
+  pb_surface_ = cfg_.alpha0 * p_surface_;
   flux_initial_ = 0.0;
   for (double f : i_.flux) flux_initial_ += f;
 }
@@ -113,8 +140,8 @@ void Sph2dSolver::relax() {
   compute_state();
 }
 
-// Displacements of both species: even, xi_x = -(A / k) sin(k x) (surface density
-// 1 + A cos(k x)); odd, xi_z = A z_inf cos(k x); noise, the even form summed over the box's
+// Displacements of both species: even, xi_x = -(A / k) f(z) sin(k x) (density
+// rho0 (1 + A f(z) cos(k x)), f the eigenmode's shape or 1); odd, xi_z = A z_inf cos(k x); noise, the even form summed over the box's
 // modes 1..n_max with random phases and an rms relative amplitude A.
 void Sph2dSolver::perturb() {
   if (cfg_.perturbation == Perturbation::None || cfg_.amplitude == 0.0) return;
@@ -133,12 +160,17 @@ void Sph2dSolver::perturb() {
       phase.push_back(2.0 * si::pi * double(rng() >> 11) * 0x1.0p-53);
     }
   }
+  const bool even = cfg_.parity == Parity::Even || cfg_.perturbation == Perturbation::Noise;
+  const std::function<double(double)> shape =
+      cfg_.perturbation == Perturbation::Mode && even ? even_mode_shape(cfg_)
+                                                      : [](double) { return 1.0; };
   auto displace = [&](std::vector<double>& x, std::vector<double>& z) {
     for (size_t a = 0; a < x.size(); ++a) {
       double dx = 0, dz = 0;
+      const double f = even ? shape(z[a]) : 1.0;
       for (size_t m = 0; m < kx.size(); ++m) {
-        if (cfg_.parity == Parity::Even || cfg_.perturbation == Perturbation::Noise)
-          dx -= ax[m] / kx[m] * std::sin(kx[m] * x[a] + phase[m]);
+        if (even)
+          dx -= f * ax[m] / kx[m] * std::sin(kx[m] * x[a] + phase[m]);
         else
           dz += ax[m] * cfg_.z_inf * std::cos(kx[m] * x[a] + phase[m]);
       }

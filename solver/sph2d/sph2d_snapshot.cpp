@@ -17,7 +17,7 @@ void for_each_array(Neutrals2d& n, Ions2d& i, F&& f) {
   f("i_x", i.x), f("i_z", i.z), f("i_flux", i.flux), f("i_B", i.B), f("i_h", i.h);
   f("i_omega", i.omega), f("i_rho_n", i.rho_n), f("i_rho_i", i.rho_i), f("i_vnx", i.vnx);
   f("i_vnz", i.vnz), f("i_fx", i.fx), f("i_fz", i.fz), f("i_vdx", i.vdx), f("i_vdz", i.vdz);
-  f("i_shepard", i.shepard);
+  f("i_shepard", i.shepard), f("i_covering", i.covering);
 }
 
 template <class T>
@@ -47,6 +47,7 @@ SolverState Sph2dSolver::snapshot() const {
                 {"flux_escaped", flux_escaped_},
                 {"ions_escaped", double(ions_escaped_)},
                 {"p_surface", p_surface_},
+                {"pb_surface", pb_surface_},
                 {"particles", double(cfg_.particles)},
                 {"alpha0", cfg_.alpha0}};
   return st;
@@ -82,6 +83,7 @@ void Sph2dSolver::restore(const SolverState& st) {
   const double flux_escaped = st.real("flux_escaped", 0.0, kMaxRestoredReal);
   const long ions_escaped = st.integer("ions_escaped", 0, kMaxRestoredCount);
   const double p_surface = st.real("p_surface", 0.0, kMaxRestoredReal);
+  const double pb_surface = st.real("pb_surface", 0.0, kMaxRestoredReal);
   i.id.assign(ids.begin(), ids.end());
   n_ = std::move(n);
   i_ = std::move(i);
@@ -96,6 +98,7 @@ void Sph2dSolver::restore(const SolverState& st) {
   flux_escaped_ = flux_escaped;
   ions_escaped_ = ions_escaped;
   p_surface_ = p_surface;
+  pb_surface_ = pb_surface;
 }
 
 }  // namespace adl::sph2d

@@ -9,7 +9,8 @@
 //   ions -> magnetic pressure force on the ions, -grad B^2, pairwise antisymmetric
 //   -> drift v_d = tau f / (2 rho rho_i') (eq. 24 in vector form) -> the force handed to
 //   the neutrals around each ion (drag = Lorentz force; momentum exact)
-//   -> neutral pressure (less the envelope's pressure on the surface) and viscosity
+//   (less the envelope's magnetic pressure on the surface)
+//   -> neutral pressure (less the envelope's gas pressure on the surface) and viscosity
 //   -> self-gravity, periodic in x and isolated in z (slab_gravity.hpp).
 // One step (sph2d_step.cpp): kick-drift-kick of the neutrals; the ions move with
 // v_i = v_n + v_d (eq. 26); ions without neutral neighbours (bared) leave the layer.
@@ -63,6 +64,7 @@ class Sph2dSolver final : public Solver {
   double momentum_z() const;
   double max_speed() const;  // neutrals, layer units
   double surface_pressure() const { return p_surface_; }
+  double surface_magnetic_pressure() const { return pb_surface_; }
 
  private:
   // set-up (sph2d_setup.cpp)
@@ -97,7 +99,8 @@ class Sph2dSolver final : public Solver {
   long steps_ = 0;
   double dt_last_ = 0.0;
   std::string limiter_;
-  double p_surface_ = 0.0;  // the envelope's total pressure, rho + B^2 at the cut
+  double p_surface_ = 0.0;   // the envelope's gas pressure rho at the cut
+  double pb_surface_ = 0.0;  // and its magnetic pressure B^2 (held: the 1D envelope field)
   double flux_initial_ = 0.0, flux_escaped_ = 0.0;
   long ions_escaped_ = 0;
   double damping_ = 0.0;  // relaxation: velocity damping rate (1/t_dyn), 0 in the run

@@ -101,7 +101,8 @@ void Sph2dSolver::ion_field() {
 
 // At each ion, with the ion's h: the neutral density sum (eq. 2 needs it), the neutral
 // volumes' kernel sum S (Shepard), the neutral velocity (eq. 26) and the neighbour list that
-// hands the ion's force to the neutrals. Two passes: counts, then the list.
+// hands the ion's force to the neutrals (two passes: counts, then the list); and how many
+// neutrals' own kernels reach the ion (none: the ion is bared).
 void Sph2dSolver::ion_neutral_sums() {
   [[maybe_unused]] const int adl_threads = cfg_.threads;
   const long n = long(i_.size());
@@ -127,6 +128,10 @@ void Sph2dSolver::ion_neutral_sums() {
     i_.vnz[a] = s > 0 ? vz / s : 0.0;
     i_.rho_i[a] = rho > 0 ? layer::drift_denominator(rho, cfg_.eps) : 0.0;
     nb_count_[size_t(a)] = count;
+    // bared (paper section 3): in no neutral's neighbourhood, r >= 2 h_n for every neutral
+    size_t covering = 0;
+    grid_n_.for_each_near(i_.x[a], i_.z[a], 0.0, true, [&](size_t, double, double, double) { ++covering; });
+    i_.covering[a] = double(covering);
   }
   nb_start_.resize(i_.size() + 1);
   nb_start_[0] = 0;
@@ -150,8 +155,10 @@ void Sph2dSolver::ion_neutral_sums() {
 void Sph2dSolver::compute_state() {
   build_grids();
   neutral_density();
+  grid_n_.refresh_reach(n_.h.data(), n_.size());
   if (i_.size()) {
     ion_field();
+    grid_i_.refresh_reach(i_.h.data(), i_.size());
     ion_neutral_sums();
   }
   magnetic_force_and_drift();

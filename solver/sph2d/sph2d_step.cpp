@@ -41,19 +41,19 @@ double Sph2dSolver::allowed_step(std::string* limiter) const {
   return dt;
 }
 
-// Ions without a neutral neighbour leave the layer (paper section 3): their flux is
-// counted as escaped.
+// Bared ions, in no neutral's neighbourhood, leave the layer (paper section 3): their flux
+// is counted as escaped.
 void Sph2dSolver::remove_bared_ions() {
   size_t keep = 0;
   for (size_t a = 0; a < i_.size(); ++a) {
-    if (i_.shepard[a] <= 0.0) {
+    if (i_.covering[a] == 0.0 || i_.shepard[a] <= 0.0) {
       flux_escaped_ += i_.flux[a];
       ++ions_escaped_;
       continue;
     }
     if (keep != a)
       for (auto* v : {&i_.x, &i_.z, &i_.flux, &i_.B, &i_.h, &i_.omega, &i_.rho_n, &i_.rho_i,
-                      &i_.vnx, &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard})
+                      &i_.vnx, &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard, &i_.covering})
         (*v)[keep] = (*v)[a];
     if (keep != a) {
       i_.id[keep] = i_.id[a];
@@ -65,7 +65,7 @@ void Sph2dSolver::remove_bared_ions() {
   }
   if (keep == i_.size()) return;
   for (auto* v : {&i_.x, &i_.z, &i_.flux, &i_.B, &i_.h, &i_.omega, &i_.rho_n, &i_.rho_i, &i_.vnx,
-                  &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard})
+                  &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard, &i_.covering})
     v->resize(keep);
   i_.id.resize(keep);
 }
