@@ -91,6 +91,16 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
+# Colour map data from matplotlib (python3-matplotlib), generated at configure time.
+find_program(ADL_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+execute_process(COMMAND ${ADL_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/cmake/colormaps.py
+                        ${CMAKE_BINARY_DIR}/generated/colormap_data.inc
+                RESULT_VARIABLE adl_colormaps_rc ERROR_VARIABLE adl_colormaps_err)
+if(NOT adl_colormaps_rc EQUAL 0)
+  message(FATAL_ERROR "colour maps: /usr/bin/python3 with matplotlib (Debian python3-matplotlib) "
+                      "is needed to generate them: ${adl_colormaps_err}")
+endif()
+target_include_directories(adl_render PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(adl_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(adl_render PUBLIC GL_GLEXT_PROTOTYPES)
 find_package(Threads REQUIRED)  # PNG sequences compress on worker threads

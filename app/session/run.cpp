@@ -10,10 +10,11 @@
 #include "solver/fd/fd_thermal.hpp"
 #include "solver/grid/grid_solver.hpp"
 #include "solver/sph/sph_solver.hpp"
+#include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::app {
 
-std::vector<std::string> solver_names() { return {"fd", "grid", "sph"}; }
+std::vector<std::string> solver_names() { return {"fd", "grid", "sph", "sph2d"}; }
 
 std::unique_ptr<Solver> make_solver(const std::string& name, const Params& params) {
   if (name == "fd") {
@@ -22,6 +23,7 @@ std::unique_ptr<Solver> make_solver(const std::string& name, const Params& param
   }
   if (name == "grid") return std::make_unique<GridSolver>(GridConfig::from(params));
   if (name == "sph") return std::make_unique<sph::SphSolver>(params);
+  if (name == "sph2d") return std::make_unique<sph2d::Sph2dSolver>(params);
   std::string known;
   for (const auto& n : solver_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::runtime_error("unknown solver '" + name + "'; known solvers: " + known);

@@ -1,0 +1,103 @@
+// adlayer sph2d: the two-fluid SPH layer in two dimensions (x, z), where it can fragment
+// (solver/sph2d, docs/layer2d.md). Writes per output time DIR/sph2d_profile_t<T>.csv (the
+// x-averaged profile), DIR/sph2d_neutrals_t<T>.csv and DIR/sph2d_ions_t<T>.csv (particles),
+// a density map with --frames DIR / --png FILE, then DIR/sph2d_summary.csv; --snapshot FILE
+// writes a restart file at the end, --restart FILE continues one.
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "app/cli.hpp"
+#include "app/commands/commands.hpp"
+#include "app/pictures/layer2d_map.hpp"
+#include "render/output.hpp"
+#include "solver/io/csv.hpp"
+#include "solver/io/snapshot_h5.hpp"
+#include "solver/sph2d/sph2d_solver.hpp"
+
+namespace {
+using namespace adl;
+
+void write_particles(const std::string& dir, const std::string& label,
+                     const sph2d::Sph2dSolver& s) {
+  const double tau = s.config().tau;
+  io::Table n{{"x_tilde", "z_tilde", "vx_tilde", "vz_tilde", "mass", "rho_tilde", "h_tilde"}, {}};
+  const auto& N = s.neutrals();
+  for (size_t a = 0; a < N.size(); ++a)
+    n.rows.push_back({N.x[a], N.z[a], N.vx[a] / tau, N.vz[a] / tau, N.m[a], N.rho[a], N.h[a]});
+  io::write_table_csv(dir + "/sph2d_neutrals_t" + label + ".csv", n);
+  // drift in the 1D profiles' v_d unit (half a z~ per t~): 2 / tau of layer units
+  io::Table i{{"id", "x_tilde", "z_tilde", "flux", "B_tilde", "rho_n_tilde", "vdx", "vdz", "h_tilde"}, {}};
+  const auto& I = s.ions();
+  for (size_t a = 0; a < I.size(); ++a)
+    i.rows.push_back({double(I.id[a]), I.x[a], I.z[a], I.flux[a], I.B[a], I.rho_n[a],
+                      2.0 / tau * I.vdx[a], 2.0 / tau * I.vdz[a], I.h[a]});
+  io::write_table_csv(dir + "/sph2d_ions_t" + label + ".csv", i);
+}
+
+int run_sph2d(const std::vector<std::string>& args, const std::string& command_line) {
+  app::RunOptions o = app::parse_run_options(args, {"--snapshot", "--restart"});
+  std::string snapshot_path, restart_path;
+  for (size_t k = 0; k + 1 < o.extra.size(); k += 2)
+    (o.extra[k] == "--snapshot" ? snapshot_path : restart_path) = o.extra[k + 1];
+  if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
+  app::prepare_out_dir(o.out_dir);
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::unique_ptr<sph2d::Sph2dSolver> solver;
+  if (!restart_path.empty()) {
+    io::Snapshot snap = io::read_snapshot(restart_path);
+    if (snap.state.solver != "sph2d")
+      throw std::runtime_error("--restart " + restart_path + ": a snapshot of '" +
+                               snap.state.solver + "', not of sph2d");
+    o.params = snap.params;
+    solver = std::make_unique<sph2d::Sph2dSolver>(o.params);
+    solver->restore(snap.state);
+  } else {
+    solver = std::make_unique<sph2d::Sph2dSolver>(o.params);
+  }
+  sph2d::Sph2dSolver& s = *solver;
+  const auto& c = s.config();
+  std::printf("sph2d: %zu neutrals + %zu ions, L_x = %.4g z~ (%.4g z_inf), edge %.4g z_inf, "
+              "tau = %.5g, drift %s, perturbation %s\n", s.neutrals().size(), s.ions().size(),
+              c.lx, c.lx / c.z_inf, c.z_edge / c.z_inf, c.tau, c.drift ? "on" : "off",
+              o.params.choice("sph2d_perturbation").c_str());
+  s.check_reachable(o.times().back());
+  io::Table summary{{"t_tilde", "steps", "dt_tilde", "neutral_mass", "flux_carried",
+                     "flux_escaped", "ions_escaped", "momentum_x", "momentum_z",
+                     "mode_amplitude", "wall_s"}, {}};
+  const bool frames = !o.render.frames_dir.empty();
+  if (frames) app::prepare_out_dir(o.render.frames_dir);
+  render::Image last;
+  for (double t : o.times()) {
+    s.advance_to(t);
+    const Diagnostics d = s.diagnostics();
+    const std::string label = io::time_label(t);
+    io::write_profile_csv(o.out_dir + "/sph2d_profile_t" + label + ".csv", s.profile(), c.tilde);
+    write_particles(o.out_dir, label, s);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    summary.rows.push_back({t, double(d.steps), d.dt, d.get("mass"), d.get("flux_carried"),
+                            d.get("flux_escaped"), d.get("ions_escaped"), d.get("momentum_x"),
+                            d.get("momentum_z"), d.get("mode_amplitude"), wall});
+    std::printf("sph2d: t~ = %-8g steps = %ld  dt~ = %.3g (%s)  mode amplitude %.4e  flux "
+                "escaped %.4g  wall = %.1f s\n", t, d.steps, d.dt, d.limiter.c_str(),
+                d.get("mode_amplitude"), d.get("flux_escaped"), wall);
+    if (frames || !o.render.png_path.empty()) {
+      last = app::layer2d_density_map(s, o.render.width, o.render.height);
+      if (frames) render::write_png(o.render.frames_dir + "/sph2d_t" + label + ".png", last);
+    }
+  }
+  io::write_table_csv(o.out_dir + "/sph2d_summary.csv", summary);
+  if (!o.render.png_path.empty()) render::write_png(o.render.png_path, last);
+  if (!snapshot_path.empty())
+    io::write_snapshot(snapshot_path, io::Snapshot{s.snapshot(), o.params, "", command_line, {}});
+  std::printf("sph2d: wrote %zu output times and sph2d_summary.csv to %s\n", summary.rows.size(),
+              o.out_dir.c_str());
+  return 0;
+}
+}  // namespace
+
+ADL_COMMAND("sph2d",
+            "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--png FILE] "
+            "[--size WxH] [--snapshot FILE] [--restart FILE]",
+            "two-fluid SPH of the layer in two dimensions (x, z): fragmentation", run_sph2d);
