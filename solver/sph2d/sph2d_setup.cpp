@@ -76,6 +76,7 @@ Sph2dSolver::Sph2dSolver(const Sph2dConfig& config) : cfg_(config) {
   g.nx = cfg_.mesh_x;
   g.nz = cfg_.mesh_z;
   g.four_pi_G = 2.0;
+  g.threads = cfg_.threads;
   gravity_ = std::make_unique<SlabGravity>(g);
   relax();
   perturb();
