@@ -40,7 +40,8 @@ std::vector<Row> lattice_rows(const Sph2dConfig& c, double m) {
 }
 
 // The relative density f(|z|) = drho / rho0 of the fastest even eigenmode at k (adlayer
-// linear), normalised to 1 at the mid-plane; uniform: f = 1.
+// linear), normalised to 1 at the mid-plane; uniform, or a k where no mode grows (the
+// "fastest" of the oscillating ones is then no particular one): f = 1.
 std::function<double(double)> even_mode_shape(const Sph2dConfig& c) {
   if (c.mode_shape == ModeShape::Uniform) return [](double) { return 1.0; };
   linear::LayerModel model;
@@ -49,6 +50,7 @@ std::function<double(double)> even_mode_shape(const Sph2dConfig& c) {
   model.eps = c.eps;
   const linear::Mode mode = linear::fastest_mode(model, c.k_mode(), linear::Parity::Even,
                                                  c.drift ? linear::Flux::Drift : linear::Flux::Frozen);
+  if (!(mode.growth_rate > linear::LinearOptions{}.growth_floor)) return [](double) { return 1.0; };
   std::vector<double> z = mode.z, f(mode.z.size());
   for (size_t j = 0; j < z.size(); ++j) f[j] = mode.drho[j] / layer::initial_rho(z[j], c.alpha0);
   const double f0 = f.front();

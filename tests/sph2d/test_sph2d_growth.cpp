@@ -1,9 +1,9 @@
 // The 2D layer's single-mode growth against the linear theory of adlayer linear
 // (solver/linear): alpha0 = 0, alpha0 = 1 with the flux frozen, alpha0 = 1 with ambipolar
-// diffusion, at three wavelengths each (docs/layer2d.md; the stable wavelengths do not yet
-// stay stable in short boxes: there, not tested).
+// diffusion, at three wavelengths each; a stable wavelength stays stable (docs/layer2d.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -43,7 +43,7 @@ linear::Flux flux_of(const Case& c) {
 }
 
 // The mode's amplitude at 40 times over the run; s from A = a cosh(s t) (a start at rest).
-sph2d::GrowthFit measure(const Case& c, double t_end, double s_max) {
+sph2d::GrowthFit measure(const Case& c, double t_end, double s_max, double* a_max_ratio = nullptr) {
   sph2d::Sph2dSolver s(case_params(c));
   std::vector<double> t, a;
   for (int k = 0; k <= 40; ++k) {
@@ -51,6 +51,7 @@ sph2d::GrowthFit measure(const Case& c, double t_end, double s_max) {
     t.push_back(s.time());
     a.push_back(s.mode_amplitude(1, sph2d::Parity::Even));
   }
+  if (a_max_ratio) *a_max_ratio = *std::max_element(a.begin(), a.end()) / a.front();
   return sph2d::fit_cosh(t, a, 0.0, s_max);
 }
 
@@ -76,5 +77,21 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{1, false, 0.52, 4096}, Case{1, false, 0.40, 4096},
                       Case{1, true, 0.30, 4096}, Case{1, true, 0.52, 4096},
                       Case{1, true, 0.40, 4096}));
+
+// Beyond the marginal k z_inf = 1 (Ledoux; the frozen field's too) the mode oscillates
+// without growing: its amplitude stays below twice the initial one over t~ = 1 (about 6
+// dynamical times).
+TEST(Growth, StableWavelengthStaysStable) {
+  for (const Case c : {Case{0, false, 1.3, 4096}, Case{1, false, 1.3, 4096}}) {
+    const linear::LayerModel model = linear::LayerModel::from(case_params(c));
+    EXPECT_LE(linear::growth_rate(model, c.k_zinf / model.z_inf(), linear::Parity::Even,
+                                  linear::Flux::Frozen), 1e-5);
+    double ratio = 0;
+    measure(c, 1.0, 10.0, &ratio);
+    std::printf("alpha0 = %g, k z_inf = %.2f: the largest amplitude is %.3f times the initial\n",
+                c.alpha0, c.k_zinf, ratio);
+    EXPECT_LT(ratio, 2.0) << "alpha0 = " << c.alpha0;
+  }
+}
 
 }  // namespace
