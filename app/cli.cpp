@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 #include "render/frame.hpp"
@@ -21,11 +20,8 @@ double parse_time(const std::string& spec, const TildeUnits& u, const std::strin
     s.resize(s.size() - 2);
     scale = si::yr / u.time;
   }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v) || v < 0 ||
-      !std::isfinite(v * scale))
+  double v = 0;
+  if (!parse_decimal(s, v) || !std::isfinite(v) || v < 0 || !std::isfinite(v * scale))
     throw UsageError(what + ": '" + spec +
                      "' is not a time; allowed are numbers >= 0 in t~ or with a 'yr' suffix "
                      "(e.g. 0,3,5 or 5.65e4yr)");
@@ -33,57 +29,104 @@ double parse_time(const std::string& spec, const TildeUnits& u, const std::strin
 }
 
 void parse_size(const std::string& spec, int& width, int& height) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(spec.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+  const size_t x = spec.find_first_of("xX");
+  double w = 0, h = 0;
+  if (x == std::string::npos || !parse_decimal(spec.substr(0, x), w) ||
+      !parse_decimal(spec.substr(x + 1), h) || w != std::floor(w) || h != std::floor(h) ||
       w < 16 || h < 16 || w > 8192 || h > 8192)
     throw UsageError("--size: '" + spec + "' is not a frame size; allowed is WxH with W and H "
                      "in 16..8192 pixels (e.g. 1280x720)");
-  width = w, height = h;
+  width = int(w), height = int(h);
 }
 
 namespace {
-long parse_count(const std::string& opt, const std::string& text, long lo, long hi) {
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-    throw UsageError(opt + ": '" + text + "' is not allowed; give a whole number in " +
-                     std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
-// Picture options shared by the run commands; returns false when a is not one of them.
-bool parse_render_option(const std::string& a, const std::function<std::string()>& value,
-                         RenderOptions& r) {
-  if (a == "--frames") r.frames_dir = value();
-  else if (a == "--png") r.png_path = value();
-  else if (a == "--movie") r.movie_path = value();
-  else if (a == "--layout") r.layout = value();
-  else if (a == "--size") parse_size(value(), r.width, r.height);
-  else if (a == "--fps") r.fps = int(parse_count(a, value(), 1, 240));
-  else if (a == "--frame-every") r.frame_every = parse_count(a, value(), 1, 1000000000);
-  else if (a == "--units") {
-    const std::string u = value();
-    if (u != "tilde" && u != "physical")
-      throw UsageError("--units: '" + u + "' is not allowed; allowed are tilde, physical");
-    r.physical_units = u == "physical";
-  } else {
-    return false;
-  }
-  return true;
+std::string check_number(const std::string& text, double lo, double hi, bool whole) {
+  double v = 0;
+  std::string allowed = whole ? "a whole number" : "a number";
+  if (lo > -1e299 && hi < 1e299) allowed += " in " + format_number(lo) + ".." + format_number(hi);
+  else if (lo > -1e299) allowed += " >= " + format_number(lo);
+  if (!parse_decimal(text, v) || !std::isfinite(v))
+    return "'" + text + "' is not a number; allowed is " + allowed;
+  if (whole && v != std::floor(v)) return "'" + text + "' is not an integer; allowed is " + allowed;
+  if (v < lo || v > hi) return "'" + text + "' is out of range; allowed is " + allowed;
+  return "";
 }
 
 void check_render_options(const RenderOptions& r) {
-  try {
-    render::parse_layout(r.layout);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--layout: ") + e.what());
-  }
   if (!r.movie_path.empty() && std::filesystem::path(r.movie_path).extension() != ".mp4")
     throw UsageError("--movie: '" + r.movie_path + "' must end in .mp4");
 }
+
+void add_picture_options(CLI::App& app, RenderOptions& r) {
+  const char* g = "Pictures (docs/rendering.md)";
+  app.add_option("--frames", r.frames_dir, "write a PNG frame per output time (or every K steps "
+                 "with --frame-every) into DIR")->type_name("DIR")->group(g);
+  app.add_option("--png", r.png_path, "write the last frame as a PNG")->type_name("FILE")->group(g);
+  app.add_option("--movie", r.movie_path, "write an H.264 movie of the frames through ffmpeg")
+      ->type_name("FILE.mp4")->group(g);
+  app.add_option("--fps", r.fps, "movie frames per second")->check(whole_in(1, 240))
+      ->capture_default_str()->group(g);
+  app.add_option("--frame-every", r.frame_every, "a frame every K steps instead of per output time "
+                 "(sph only)")->type_name("K")->check(whole_in(1, 1000000000))->group(g);
+}
+
+void add_frame_options(CLI::App& app, RenderOptions& r) {
+  const char* g = "Pictures (docs/rendering.md)";
+  std::string layouts;
+  for (const auto& l : render::layout_names()) layouts += (layouts.empty() ? "" : ", ") + l;
+  app.add_option("--layout", r.layout, "frame layout; allowed: " + layouts)
+      ->check(CLI::IsMember(render::layout_names()))->capture_default_str()->group(g);
+  app.add_option_function<std::string>("--size", [&r](const std::string& s) {
+    parse_size(s, r.width, r.height);
+  }, "frame size in pixels, WxH with W, H in 16..8192 (default 1280x720)")->type_name("WxH")
+      ->group(g);
+  app.add_option_function<std::string>("--units", [&r](const std::string& u) {
+    r.physical_units = u == "physical";
+  }, "axis units: tilde (Shu's units) or physical (AU, kg/m^3, nT, km/s) (default tilde)")
+      ->check(CLI::IsMember({"tilde", "physical"}))->type_name("U")->group(g);
+}
 }  // namespace
+
+CLI::Validator number_in(double lo, double hi) {
+  return CLI::Validator([lo, hi](std::string& s) { return check_number(s, lo, hi, false); },
+                        "NUMBER in " + format_number(lo) + ".." + format_number(hi));
+}
+
+CLI::Validator whole_in(long lo, long hi) {
+  return CLI::Validator([lo, hi](std::string& s) { return check_number(s, double(lo), double(hi), true); },
+                        "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+std::vector<double> split_numbers(const std::string& list) {
+  std::vector<double> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v = 0;
+    if (!item.empty() && parse_decimal(item, v)) out.push_back(v);
+  }
+  return out;
+}
+
+CLI::Validator number_list(double lo, bool whole) {
+  return CLI::Validator([lo, whole](std::string& s) -> std::string {
+    std::stringstream ss(s);
+    std::string item;
+    int count = 0;
+    while (std::getline(ss, item, ',')) {
+      const std::string e = check_number(item, lo, 1e300, whole);
+      if (!e.empty()) return e;
+      ++count;
+    }
+    return count ? "" : "give a comma-separated list, got '" + s + "'";
+  }, std::string(whole ? "INT" : "NUMBER") + "S >= " + format_number(lo));
+}
 
 std::vector<double> RunOptions::times() const {
   const TildeUnits u = params.tilde_units();
@@ -94,42 +137,48 @@ std::vector<double> RunOptions::times() const {
   return t;
 }
 
-std::string option_value(const std::vector<std::string>& args, size_t& i) {
-  if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-  return args[++i];
+CLI::Option* add_set_option(CLI::App& app, std::vector<std::string>& sets) {
+  return app.add_option("--set", sets, "set a parameter, repeatable (`adlayer params` lists "
+                        "names, units, defaults and ranges)")->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
 }
 
-RunOptions parse_run_options(const std::vector<std::string>& args,
-                             const std::vector<std::string>& own) {
-  RunOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return option_value(args, i); };
-    if (a == "--set") {
-      try {
-        o.params.assign(value());
-      } catch (const ParamError& e) {
-        throw UsageError(std::string("--set: ") + e.what());
-      }
-    } else if (a == "--times") {
-      std::stringstream ss(value());
-      std::string item;
-      while (std::getline(ss, item, ','))
-        if (!item.empty()) o.time_specs.push_back(item);
-    } else if (a == "--out") {
-      o.out_dir = value();
-    } else if (parse_render_option(a, value, o.render)) {
-      // handled
-    } else if (std::find(own.begin(), own.end(), a) != own.end()) {
-      o.extra.push_back(a);
-      o.extra.push_back(value());
-    } else {
-      throw UsageError("unknown option '" + a + "'");
+void apply_sets(const std::vector<std::string>& sets, Params& params) {
+  for (const auto& nv : sets) {
+    try {
+      params.assign(nv);
+    } catch (const ParamError& e) {
+      throw UsageError(std::string("--set: ") + e.what());
     }
   }
+}
+
+void add_run_options(CLI::App& app, RunOptions& o, unsigned parts) {
+  if (parts & kParams) add_set_option(app, o.sets);
+  if (parts & kTimes)
+    app.add_option("--times", o.time_specs, "output times, comma-separated, in t~ (Shu's time "
+                   "unit) or years with a 'yr' suffix, e.g. 0,3,5 or 5.65e4yr")
+        ->type_name("T1,T2,...")->delimiter(',')->allow_extra_args(false);
+  if (parts & kOut)
+    app.add_option("--out", o.out_dir, "output folder (created)")->type_name("DIR");
+  if (parts & kPictures) add_picture_options(app, o.render);
+  if (parts & (kPictures | kFrame)) add_frame_options(app, o.render);
+  if (parts & kProgress) {
+    app.add_flag("--quiet", o.quiet, "no progress line on stderr (it is shown only on a terminal)");
+    app.add_option("--warn-wall", o.warn_wall, "say so at the start when the run's predicted wall "
+                   "time exceeds S seconds")->type_name("S")->check(number_in(0, 1e9))
+        ->capture_default_str();
+  }
+}
+
+void finish_run_options(RunOptions& o) {
+  apply_sets(o.sets, o.params);
+  std::vector<std::string> specs;
+  for (const auto& s : o.time_specs)
+    if (!s.empty()) specs.push_back(s);
+  o.time_specs = specs;
   o.times();  // validates the time specs now, with the final parameters
   check_render_options(o.render);
-  return o;
 }
 
 void prepare_out_dir(const std::string& dir) {

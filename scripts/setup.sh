@@ -5,7 +5,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 packages=(cmake g++ make pkg-config libimgui-dev libosmesa6-dev libstb-dev libeigen3-dev
-          libhdf5-dev liblua5.4-dev libreadline-dev libgtest-dev libbenchmark-dev
+          libhdf5-dev liblua5.4-dev libreadline-dev libgtest-dev libbenchmark-dev libcli11-dev
           ffmpeg fonts-dejavu-core clang libclang-rt-14-dev
           libsdl2-dev xvfb xdotool xauth hdf5-tools tmux libfftw3-dev
           python3-numpy python3-h5py python3-matplotlib splash libxml2-utils)

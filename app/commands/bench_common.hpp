@@ -143,44 +143,6 @@ inline double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-inline std::vector<std::string> split_list(const std::string& option, const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  if (out.empty()) throw UsageError(option + ": give a comma-separated list, got '" + text + "'");
-  return out;
-}
-
-inline double parse_real(const std::string& option, const std::string& text, double min) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < min) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", min);
-    throw UsageError(option + ": '" + text + "' is not a number >= " + buf);
-  }
-  return v;
-}
-
-inline std::vector<double> parse_reals(const std::string& option, const std::string& text,
-                                       double min) {
-  std::vector<double> out;
-  for (const auto& s : split_list(option, text)) out.push_back(parse_real(option, s, min));
-  return out;
-}
-
-inline std::vector<long> parse_counts(const std::string& option, const std::string& text) {
-  std::vector<long> out;
-  for (const auto& s : split_list(option, text)) {
-    const double v = parse_real(option, s, 1);
-    if (v != std::floor(v) || v > 1e9) throw UsageError(option + ": '" + s + "' is not a whole number");
-    out.push_back(long(v));
-  }
-  return out;
-}
-
 // "1.23 s", "45.6 ms", "7.8 us"
 inline std::string format_seconds(double s) {
   if (!std::isfinite(s)) return "-";

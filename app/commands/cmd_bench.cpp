@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,58 +58,48 @@ struct Options {
   int width = 1280, height = 720;
 };
 
-Options parse(const std::vector<std::string>& args) {
-  Options o;
-  std::string t_spec = "1", n_spec;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return app::option_value(args, i); };
-    if (a == "--solver") {
-      const std::string s = value();
-      if (s == "all") o.solvers = {"sph", "grid", "fd"};
-      else if (s == "sph" || s == "grid" || s == "fd") o.solvers = {s};
-      else throw app::UsageError("--solver: '" + s + "' is not one of sph, grid, fd, all");
-    } else if (a == "--N") {
-      n_spec = value();
-    } else if (a == "--methods") {
-      o.methods = split_list(a, value());
-      const auto allowed = sph_methods();
-      for (const auto& m : o.methods)
-        if (std::find(allowed.begin(), allowed.end(), m) == allowed.end())
-          throw app::UsageError("--methods: '" + m + "' is not a method; allowed: " + join(allowed));
-    } else if (a == "--t") {
-      t_spec = value();
-    } else if (a == "--repeats") {
-      const double r = parse_real(a, value(), 1);
-      if (r != std::floor(r) || r > 1000) throw app::UsageError("--repeats: give a whole number 1..1000");
-      o.repeats = int(r);
-    } else if (a == "--paper-steps") {
-      o.paper_steps = parse_counts(a, value()).front();
-    } else if (a == "--max-wall") {
-      o.max_wall = parse_real(a, value(), 0);
-    } else if (a == "--set") {
-      try {
-        o.params.assign(value());
-      } catch (const ParamError& e) {  // a usage error: exit 2 like the run commands
-        throw app::UsageError(std::string("--set: ") + e.what());
-      }
-    } else if (a == "--out") {
-      o.out_dir = value();
-    } else if (a == "--markdown") {
-      o.markdown = value();
-    } else if (a == "--figure") {
-      o.figure = value();
-    } else if (a == "--size") {
-      app::parse_size(value(), o.width, o.height);
-    } else {
-      throw app::UsageError("unknown option '" + a + "'");
-    }
-  }
-  if (!n_spec.empty()) o.n = parse_counts("--N", n_spec);
-  o.t = app::parse_time(t_spec, o.params.tilde_units(), "--t");
+// The options as given; resolve() turns them into Options after parsing.
+struct Specs {
+  std::string solver = "sph", t = "1";
+  std::vector<std::string> sets;
+  std::string n;
+  std::string size;
+};
+
+Options resolve(const Specs& s, Options o) {
+  o.solvers = s.solver == "all" ? std::vector<std::string>{"sph", "grid", "fd"}
+                                : std::vector<std::string>{s.solver};
+  app::apply_sets(s.sets, o.params);
+  for (double n : app::split_numbers(s.n)) o.n.push_back(long(n));
+  if (!s.size.empty()) app::parse_size(s.size, o.width, o.height);
+  o.t = app::parse_time(s.t, o.params.tilde_units(), "--t");
   if (!(o.t > 0)) throw app::UsageError("--t: give a time > 0");
   if (!o.out_dir.empty()) app::prepare_out_dir(o.out_dir);
   return o;
+}
+
+void add_options(CLI::App& app, Specs& s, Options& o) {
+  app.add_option("--solver", s.solver, "which solver to time")
+      ->check(CLI::IsMember({"sph", "grid", "fd", "all"}))->capture_default_str();
+  app.add_option("--N", s.n, "resolutions: SPH particles, grid or fd points (default per "
+                 "solver)")->type_name("N1,N2,...")->check(app::number_list(1, true));
+  app.add_option("--methods", o.methods, "SPH time-step methods; allowed: " + join(sph_methods()))
+      ->type_name("M1,M2,...")->delimiter(',')->allow_extra_args(false)
+      ->check(CLI::IsMember(sph_methods()))->capture_default_str();
+  app.add_option("--t", s.t, "end time in t~ (or years with a 'yr' suffix)")->capture_default_str();
+  app.add_option("--repeats", o.repeats, "runs per case (the median wall time is reported)")
+      ->check(app::whole_in(1, 1000))->capture_default_str();
+  app.add_option("--paper-steps", o.paper_steps, "step budget of the paper method's runs")
+      ->check(app::whole_in(1, 1000000000))->capture_default_str();
+  app.add_option("--max-wall", o.max_wall, "wall-time budget per run in seconds")
+      ->check(app::number_in(0, 1e9))->capture_default_str();
+  app::add_set_option(app, s.sets);
+  app.add_option("--out", o.out_dir, "write bench.csv into DIR")->type_name("DIR");
+  app.add_option("--markdown", o.markdown, "write the table as Markdown")->type_name("FILE");
+  app.add_option("--figure", o.figure, "write the log-log figure of wall time against error")
+      ->type_name("FILE.png");
+  app.add_option("--size", s.size, "the figure's size in pixels, WxH (default 1280x720)")
+      ->type_name("WxH");
 }
 
 bool user_set(const Params& p, const std::string& name) {
@@ -389,8 +380,7 @@ std::string bench_resolution(const std::string& solver, const Options& o, double
   return text + "\n";
 }
 
-int run_bench(const std::vector<std::string>& args, const std::string& command_line) {
-  const Options o = parse(args);
+int run_bench(const Options& o, const std::string& command_line) {
   const double z_max = 3.0 * z_inf_tilde(o.params);
   std::vector<Row> rows;
   std::string text;
@@ -409,6 +399,13 @@ int run_bench(const std::vector<std::string>& args, const std::string& command_l
   if (!o.figure.empty()) write_figure({o.figure, o.width, o.height, o.t, o.repeats, z_max}, rows);
   return 0;
 }
+
+app::Runner define_bench(CLI::App& app) {
+  auto s = std::make_shared<Specs>();
+  auto o = std::make_shared<Options>();
+  add_options(app, *s, *o);
+  return [s, o](const std::string& command_line) { return run_bench(resolve(*s, *o), command_line); };
+}
 }  // namespace
 
 ADL_COMMAND("bench",
@@ -416,4 +413,8 @@ ADL_COMMAND("bench",
             "[--t T] [--repeats R] [--paper-steps K] [--max-wall S] [--set NAME=VALUE]... "
             "[--out DIR] [--markdown FILE] [--figure FILE.png] [--size WxH]",
             "wall time against the error of B(z) per method and resolution (issue 7): markdown "
-            "table, bench.csv and a log-log figure", run_bench);
+            "table, bench.csv and a log-log figure",
+            "  adlayer bench --solver sph --N 250,1000 --methods implicit,rkl2 --t 0.5\n"
+            "  adlayer bench --solver all --out out/bench --markdown out/bench/bench.md "
+            "--figure out/bench/speed.png\n",
+            define_bench);

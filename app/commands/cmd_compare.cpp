@@ -1,12 +1,10 @@
 // adlayer compare: error norms of one profile CSV against another (the reference), per field.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
-#include <sstream>
+#include <memory>
 
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
@@ -16,50 +14,21 @@
 namespace {
 using namespace adl;
 
-double parse_number(const std::string& option, const std::string& text, double min) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) ||
-      v < min)
-    throw app::UsageError(option + ": '" + text + "' is not a number >= " + std::to_string(min));
-  return v;
-}
-
 bool has_column(const io::Table& t, const std::string& name) {
   return std::find(t.columns.begin(), t.columns.end(), name) != t.columns.end();
 }
 
-int run_compare(const std::vector<std::string>& args, const std::string&) {
+struct CompareArgs {
   std::vector<std::string> files, fields;
   double z_max = std::numeric_limits<double>::infinity(), tol = -1.0;
   std::string norm = "L1";
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return app::option_value(args, i); };
-    if (a == "--fields") {
-      std::stringstream ss(value());
-      std::string item;
-      while (std::getline(ss, item, ','))
-        if (!item.empty()) fields.push_back(item);
-      if (fields.empty()) throw app::UsageError("--fields: give column names, e.g. rho_tilde,B_tilde");
-    } else if (a == "--zmax") {
-      z_max = parse_number(a, value(), 0.0);
-    } else if (a == "--tol") {
-      tol = parse_number(a, value(), 0.0);
-    } else if (a == "--norm") {
-      norm = value();
-      if (std::find(norm_names().begin(), norm_names().end(), norm) == norm_names().end()) {
-        std::string allowed;
-        for (const auto& k : norm_names()) allowed += (allowed.empty() ? "" : ", ") + k;
-        throw app::UsageError("--norm: '" + norm + "' is not a norm; allowed: " + allowed);
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      throw app::UsageError("unknown option '" + a + "'");
-    } else {
-      files.push_back(a);
-    }
-  }
+};
+
+int run_compare(const CompareArgs& a) {
+  const std::vector<std::string>& files = a.files;
+  std::vector<std::string> fields = a.fields;
+  const double z_max = a.z_max, tol = a.tol;
+  const std::string& norm = a.norm;
   if (files.size() != 2)
     throw app::UsageError("give exactly two CSV files (the second is the reference), got " +
                           std::to_string(files.size()));
@@ -103,8 +72,26 @@ int run_compare(const std::vector<std::string>& args, const std::string&) {
                 above ? "above" : "within", tol);
   return above ? 1 : 0;
 }
+
+app::Runner define_compare(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  app.add_option("files", a->files, "the profile CSV, then the reference CSV (columns z_tilde "
+                 "and the fields)")->type_name("A.csv B.csv");
+  app.add_option("--fields", a->fields, "columns to compare (default: those of rho_tilde, "
+                 "B_tilde, vd_tilde, v_tilde in both files)")->type_name("F1,F2,...")
+      ->delimiter(',')->allow_extra_args(false);
+  app.add_option("--zmax", a->z_max, "compare only |z~| <= Z (z~: Shu's length unit; default "
+                 "all)")->type_name("Z")->check(app::number_in(0, 1e300));
+  app.add_option("--tol", a->tol, "exit 1 when the --norm of a field exceeds T (default: no "
+                 "check)")->type_name("T")->check(app::number_in(0, 1e300));
+  app.add_option("--norm", a->norm, "the norm --tol checks")->check(CLI::IsMember(norm_names()))
+      ->capture_default_str();
+  return [a](const std::string&) { return run_compare(*a); };
+}
 }  // namespace
 
 ADL_COMMAND("compare", "A.csv B.csv [--fields F1,F2,...] [--zmax Z] [--tol T] [--norm L1|L2|Linf|L1_rel|L2_rel]",
             "error norms of profile A against reference B per field; exit 1 if a norm exceeds --tol",
-            run_compare);
+            "  adlayer compare out/fd/fd_t1.csv out/grid/grid_t1.csv --zmax 3\n"
+            "  adlayer compare a.csv ref.csv --fields B_tilde --norm L1_rel --tol 2.5e-3\n",
+            define_compare);

@@ -2,6 +2,7 @@
 // (Fig. 1: the initial layer; Fig. 2: finite differences at t~ = 0, 3, 5, 10, 20).
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
@@ -13,13 +14,9 @@
 namespace {
 using namespace adl;
 
-int run_figures(const std::vector<std::string>& args, const std::string&) {
-  app::RunOptions o = app::parse_run_options(args);
+int run_figures(app::RunOptions& o, bool sized) {
+  app::finish_run_options(o);
   app::prepare_out_dir(o.out_dir);
-  if (o.render.wanted())
-    throw app::UsageError("--frames, --png and --movie are for the run commands; figures writes "
-                          "fig1.png and fig2.png to --out");
-  const bool sized = std::find(args.begin(), args.end(), "--size") != args.end();
   auto write = [&](const render::FrameData& frame, const app::FigureFormat& format,
                    const std::string& name) {
     const int w = sized ? o.render.width : format.width, h = sized ? o.render.height : format.height;
@@ -42,8 +39,19 @@ int run_figures(const std::vector<std::string>& args, const std::string&) {
   write(app::paper_fig2(profiles), app::kFig2Format, "fig2.png");
   return 0;
 }
+
+app::Runner define_figures(CLI::App& app) {
+  auto o = std::make_shared<app::RunOptions>();
+  app::add_run_options(app, *o, app::kParams | app::kTimes | app::kOut);
+  CLI::Option* size = app.add_option_function<std::string>("--size", [o](const std::string& s) {
+    app::parse_size(s, o->render.width, o->render.height);
+  }, "the figures' size in pixels, WxH (default: each figure's own)")->type_name("WxH");
+  return [o, size](const std::string&) { return run_figures(*o, size->count() > 0); };
+}
 }  // namespace
 
 ADL_COMMAND("figures", "--out DIR [--set NAME=VALUE]... [--times T1,...] [--size WxH]",
             "the paper's Fig. 1 and Fig. 2 (a, b) as PNG files, drawn from adlayer's solvers",
-            run_figures);
+            "  adlayer figures --out out/figures\n"
+            "  adlayer figures --out out/a4 --set alpha0=4 --times 0,2,5 --size 1600x900\n",
+            define_figures);

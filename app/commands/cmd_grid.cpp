@@ -19,17 +19,17 @@ std::string banner(const Params& p) {
   return buf;
 }
 
-int run_grid(const std::vector<std::string>& args, const std::string& command_line) {
-  return app::run_profile_command(
-      {"grid",
-       {"B_c", "rho_c", "flux", "z_half", "z_edge", "energy", "kinetic_energy", "v_max",
-        "newton_iterations"},
-       banner},
-      args, command_line);
+app::Runner define_grid(CLI::App& app) {
+  return app::define_profile_command(
+      app, {"grid",
+            {"B_c", "rho_c", "flux", "z_half", "z_edge", "energy", "kinetic_energy", "v_max",
+             "newton_iterations"},
+            banner});
 }
 }  // namespace
 
-ADL_COMMAND("grid",
-            "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--png FILE] "
-            "[--movie FILE.mp4] [--fps N] [--layout NAME] [--size WxH] [--units tilde|physical]",
-            "dynamic grid solution (neutral inertia kept) of eqs. (10), (12), (13)", run_grid);
+ADL_COMMAND("grid", "--times T1,T2,... --out DIR [--set NAME=VALUE]... [picture options]",
+            "dynamic grid solution (neutral inertia kept) of eqs. (10), (12), (13)",
+            "  adlayer grid --times 0,1,2 --out out/grid\n"
+            "  adlayer grid --times 1 --set grid_points=800 --out out/g800 --png out/g800/last.png\n",
+            define_grid);

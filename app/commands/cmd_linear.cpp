@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,53 +50,9 @@ void parse_k_range(const std::string& spec, LinearArgs& a) {
 }
 
 template <class E>
-std::vector<E> parse_which(const std::string& opt, const std::string& v, const char* first,
-                           E e1, const char* second, E e2) {
-  if (v == first) return {e1};
-  if (v == second) return {e2};
+std::vector<E> which(const std::string& v, const char* first, E e1, E e2) {
   if (v == "both") return {e1, e2};
-  throw UsageError(opt + ": '" + v + "' is not allowed; allowed are " + first + ", " + second +
-                   ", both");
-}
-
-LinearArgs parse_args(const std::vector<std::string>& args) {
-  LinearArgs a;
-  a.options.nz = 100;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    const std::string v = app::option_value(args, i);
-    if (o == "--set") {
-      try {
-        a.params.assign(v);
-      } catch (const ParamError& e) {
-        throw UsageError(std::string("--set: ") + e.what());
-      }
-    } else if (o == "--k") {
-      parse_k_range(v, a);
-    } else if (o == "--k-units") {
-      if (v != "zinf" && v != "tilde")
-        throw UsageError("--k-units: '" + v + "' is not allowed; allowed are zinf, tilde");
-      a.k_in_zinf = v == "zinf";
-    } else if (o == "--parity") {
-      a.parities = parse_which(o, v, "even", linear::Parity::Even, "odd", linear::Parity::Odd);
-    } else if (o == "--flux") {
-      a.fluxes = parse_which(o, v, "frozen", linear::Flux::Frozen, "drift", linear::Flux::Drift);
-    } else if (o == "--nz") {
-      const double nz = parse_number(o, v, "a whole number in 16..4000");
-      if (nz != std::floor(nz) || nz < 16 || nz > 4000)
-        throw UsageError("--nz: '" + v + "' is not allowed; allowed is a whole number in 16..4000");
-      a.options.nz = int(nz);
-    } else if (o == "--z-max") {
-      a.options.z_max = parse_number(o, v, "a number in 2..40 (z_inf)");
-      if (a.options.z_max < 2 || a.options.z_max > 40)
-        throw UsageError("--z-max: '" + v + "' is not allowed; allowed is a number in 2..40 (z_inf)");
-    } else if (o == "--csv") {
-      a.csv = v;
-    } else {
-      throw UsageError("unknown option '" + o + "'");
-    }
-  }
-  return a;
+  return {v == first ? e1 : e2};
 }
 
 const char* name(linear::Parity p) { return p == linear::Parity::Even ? "even" : "odd"; }
@@ -161,8 +118,22 @@ void write_csv(const std::string& path, const std::vector<Case>& cases,
   if (!f) throw std::runtime_error("--csv: writing '" + path + "' failed");
 }
 
-int run_linear(const std::vector<std::string>& args, const std::string&) {
-  const LinearArgs a = parse_args(args);
+struct LinearSpecs {
+  std::vector<std::string> sets;
+  std::string k, k_units = "zinf", parity = "both", flux = "both";
+};
+
+// The parsed options -> the run's arguments (UsageError naming the option).
+LinearArgs resolve(const LinearSpecs& s, LinearArgs a) {
+  app::apply_sets(s.sets, a.params);
+  if (!s.k.empty()) parse_k_range(s.k, a);
+  a.k_in_zinf = s.k_units == "zinf";
+  a.parities = which(s.parity, "even", linear::Parity::Even, linear::Parity::Odd);
+  a.fluxes = which(s.flux, "frozen", linear::Flux::Frozen, linear::Flux::Drift);
+  return a;
+}
+
+int run_linear(const LinearArgs& a) {
   const linear::LayerModel m = linear::LayerModel::from(a.params);
   const TildeUnits u = a.params.tilde_units();
   const double to_tilde = a.k_in_zinf ? 1.0 / m.z_inf() : 1.0;
@@ -181,11 +152,33 @@ int run_linear(const std::vector<std::string>& args, const std::string&) {
   if (!a.csv.empty()) write_csv(a.csv, cases, m, u);
   return 0;
 }
+app::Runner define_linear(CLI::App& app) {
+  auto s = std::make_shared<LinearSpecs>();
+  auto a = std::make_shared<LinearArgs>();
+  a->options.nz = 100;
+  app::add_set_option(app, s->sets);
+  app.add_option("--k", s->k, "wavenumbers KMIN:KMAX:N, 0 < KMIN < KMAX, N in 3..2000 points "
+                 "(default 0.05:1.6:32)")->type_name("KMIN:KMAX:N");
+  app.add_option("--k-units", s->k_units, "unit of k: zinf (1/z_inf, the layer's half-thickness) "
+                 "or tilde (1/z~)")->check(CLI::IsMember({"zinf", "tilde"}))->capture_default_str();
+  app.add_option("--parity", s->parity, "even (sausage) or odd (kink) modes, or both")
+      ->check(CLI::IsMember({"even", "odd", "both"}))->capture_default_str();
+  app.add_option("--flux", s->flux, "frozen flux, with the ambipolar drift, or both")
+      ->check(CLI::IsMember({"frozen", "drift", "both"}))->capture_default_str();
+  app.add_option("--nz", a->options.nz, "grid points across the layer")
+      ->check(app::whole_in(16, 4000))->capture_default_str();
+  app.add_option("--z-max", a->options.z_max, "the grid's extent in z_inf")
+      ->check(app::number_in(2, 40))->capture_default_str();
+  app.add_option("--csv", a->csv, "also write the table s(k) as CSV")->type_name("FILE");
+  return [s, a](const std::string&) { return run_linear(resolve(*s, *a)); };
+}
 }  // namespace
 
 ADL_COMMAND("linear",
             "[--set NAME=VALUE]... [--k KMIN:KMAX:N] [--k-units zinf|tilde] "
             "[--parity even|odd|both] [--flux frozen|drift|both] [--nz N] [--z-max Z] [--csv FILE]",
             "linear theory along the layer: growth rate s(k), marginal and fastest k "
-            "(k in 1/z_inf by default, 0.05:1.6:32; nz 100)",
-            run_linear);
+            "(docs/linear.md)",
+            "  adlayer linear\n"
+            "  adlayer linear --k 0.1:2:64 --parity even --flux drift --set alpha0=4 --csv s.csv\n",
+            define_linear);

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,11 +69,8 @@ render::FrameData bench_frame(const Params& params, const Profile& initial, cons
   return f;
 }
 
-int run_render_bench(const std::vector<std::string>& args, const std::string&) {
-  app::RunOptions o = app::parse_run_options(args, {"--count"});
-  long count = 200;
-  for (size_t i = 0; i + 1 < o.extra.size(); i += 2)
-    if (o.extra[i] == "--count") count = std::max(10L, std::atol(o.extra[i + 1].c_str()));
+int run_render_bench(app::RunOptions& o, long count) {
+  app::finish_run_options(o);
   const std::string out = o.out_dir.empty() ? std::filesystem::temp_directory_path().string() +
                                                   "/adlayer_render_bench"
                                             : o.out_dir;
@@ -136,8 +134,17 @@ int run_render_bench(const std::vector<std::string>& args, const std::string&) {
   std::filesystem::remove_all(out + "/png");
   return 0;
 }
+app::Runner define_render_bench(CLI::App& app) {
+  auto o = std::make_shared<app::RunOptions>();
+  auto count = std::make_shared<long>(200);
+  app::add_run_options(app, *o, app::kParams | app::kOut | app::kFrame);
+  app.add_option("--count", *count, "frames to time in memory (PNG and movie: a quarter each)")
+      ->check(app::whole_in(10, 100000))->capture_default_str();
+  return [o, count](const std::string&) { return run_render_bench(*o, *count); };
+}
 }  // namespace
 
 ADL_COMMAND("render-bench", "[--size WxH] [--layout NAME] [--count N] [--out DIR]",
             "times the headless renderer: frame in memory, PNG and movie frames per second",
-            run_render_bench);
+            "  adlayer render-bench\n  adlayer render-bench --size 1920x1080 --layout full --count 400\n",
+            define_render_bench);

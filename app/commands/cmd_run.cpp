@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
@@ -45,22 +46,23 @@ std::string find_scene(const std::string& name) {
                    "the shipped ones)");
 }
 
-SceneOptions parse_scene_options(const std::vector<std::string>& args, bool scene_required) {
-  SceneOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return option_value(args, i); };
-    if (a == "--set") o.sets.push_back(value());
-    else if (a == "--out") o.out_dir = value();
-    else if (a == "--restart") o.restart = value();
-    else if (a == "--quiet") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (o.scene.empty()) o.scene = a;
-    else throw UsageError("only one scene file may be given, got '" + o.scene + "' and '" + a + "'");
-  }
+// The scene's options; `run` also takes --quiet.
+void add_scene_options(CLI::App& app, SceneOptions& o, bool is_run) {
+  app.add_option("scene", o.scene, "a Lua scene: a path, or a name in scenes/ (e.g. fig3)")
+      ->type_name("SCENE.lua");
+  add_set_option(app, o.sets)->description("set a parameter before the scene runs; locked: the "
+                                           "scene's own set() of it is ignored (repeatable)");
+  app.add_option("--out", o.out_dir, "folder for the scene's files (frame(), snapshot(), ...)")
+      ->type_name("DIR");
+  app.add_option("--restart", o.restart, "start from a snapshot written by snapshot() or a "
+                 "run command")->type_name("SNAPSHOT.h5");
+  if (is_run) app.add_flag("--quiet", o.quiet, "no progress line on stderr");
+}
+
+// After parsing: the scene found (required for `run`).
+void resolve_scene(SceneOptions& o, bool scene_required) {
   if (scene_required && o.scene.empty()) throw UsageError("a scene file SCENE.lua is required");
   if (!o.scene.empty()) o.scene = find_scene(o.scene);
-  return o;
 }
 
 // The Run with the command line's --set applied (validated) and locked against the scene.
@@ -175,8 +177,8 @@ void console_loop(LuaSession& lua) {
   g_session = nullptr;
 }
 
-int run_scene(const std::vector<std::string>& args, const std::string& command_line) {
-  const SceneOptions o = parse_scene_options(args, true);
+int run_scene(SceneOptions& o, const std::string& command_line) {
+  resolve_scene(o, true);
   if (!o.out_dir.empty()) prepare_out_dir(o.out_dir);
   Run run(Params(), o.scene);
   run.command_line = command_line;
@@ -194,8 +196,8 @@ int run_scene(const std::vector<std::string>& args, const std::string& command_l
   return 0;
 }
 
-int run_console(const std::vector<std::string>& args, const std::string& command_line) {
-  const SceneOptions o = parse_scene_options(args, false);
+int run_console(SceneOptions& o, const std::string& command_line) {
+  resolve_scene(o, false);
   if (!o.out_dir.empty()) prepare_out_dir(o.out_dir);
   Run run(Params(), o.scene);
   run.command_line = command_line;
@@ -210,10 +212,26 @@ int run_console(const std::vector<std::string>& args, const std::string& command
   console_loop(lua);
   return 0;
 }
+Runner define_run(CLI::App& app) {
+  auto o = std::make_shared<SceneOptions>();
+  add_scene_options(app, *o, true);
+  return [o](const std::string& command_line) { return run_scene(*o, command_line); };
+}
+
+Runner define_console(CLI::App& app) {
+  auto o = std::make_shared<SceneOptions>();
+  add_scene_options(app, *o, false);
+  return [o](const std::string& command_line) { return run_console(*o, command_line); };
+}
 }  // namespace
 
 ADL_COMMAND("run", "SCENE.lua [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5] [--quiet]",
             "run a Lua scene headlessly (docs/scripting.md); exits non-zero on a script error",
-            run_scene);
+            "  adlayer run scenes/fig3.lua --out out/figures\n"
+            "  adlayer run fig2 --set alpha0=4 --out out/a4\n",
+            define_run);
 ADL_COMMAND("console", "[SCENE.lua] [--set NAME=VALUE]... [--out DIR] [--restart SNAPSHOT.h5]",
-            "interactive Lua console (readline), optionally after running a scene", run_console);
+            "interactive Lua console (readline), optionally after running a scene",
+            "  adlayer console                      # then help()\n"
+            "  adlayer console fig2 --out out/console\n",
+            define_console);

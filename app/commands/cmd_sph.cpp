@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 #include "app/commands/commands.hpp"
 #include "app/pictures/picture_output.hpp"
 #include "app/pictures/sph_frame.hpp"
+#include "app/session/progress.hpp"
 #include "app/session/run.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/csv.hpp"
@@ -75,8 +77,8 @@ void write_bared_events_h5(io::H5Writer& h5, const std::vector<sph::BaredEvent>&
   h5.dataset_int64("/bared_events/id", bid, io::number("ion identity"));
 }
 
-int run_sph(const std::vector<std::string>& args, const std::string& command_line) {
-  app::RunOptions o = app::parse_run_options(args);
+int run_sph(app::RunOptions& o, const std::string& command_line) {
+  app::finish_run_options(o);
   if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
   app::prepare_out_dir(o.out_dir);
   const TildeUnits u = o.params.tilde_units();
@@ -102,10 +104,13 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
                                 &trails));
   };
   long steps_seen = 0;
-  if (pictures.wanted() && o.render.frame_every > 0)
-    solver.set_progress_hook([&](double) {
-      if (++steps_seen % o.render.frame_every == 0) draw();
-    });
+  app::ProgressBar bar(o.quiet, o.warn_wall);  // on stderr, on a terminal
+  bar.start(solver.time(), o.times().back(), "sph");
+  const bool step_frames = pictures.wanted() && o.render.frame_every > 0;
+  solver.set_progress_hook([&](double now) {
+    bar.update(now);
+    if (step_frames && ++steps_seen % o.render.frame_every == 0) draw();
+  });
   std::vector<Row> rows;
   const std::string splash_dir = o.out_dir + "/splash";  // docs/splash.md
   std::filesystem::create_directories(splash_dir);
@@ -117,6 +122,7 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   h5.group("/particles");
   for (double t : o.times()) {
     solver.advance_to(t);
+    bar.finish();
     const Diagnostics d = solver.diagnostics();
     const double t_yr = t * u.time / si::yr;
     const std::string label = io::time_label(t);
@@ -157,9 +163,17 @@ int run_sph(const std::vector<std::string>& args, const std::string& command_lin
   pictures.finish();
   return 0;
 }
+
+app::Runner define_sph(CLI::App& app) {
+  auto o = std::make_shared<app::RunOptions>();
+  app::add_run_options(app, *o);
+  return [o](const std::string& command_line) { return run_sph(*o, command_line); };
+}
 }  // namespace
 
-ADL_COMMAND("sph",
-            "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--frame-every K] "
-            "[--png FILE] [--movie FILE.mp4] [--fps N] [--layout NAME] [--size WxH] [--units U]",
-            "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)", run_sph);
+ADL_COMMAND("sph", "--times T1,T2,... --out DIR [--set NAME=VALUE]... [picture options]",
+            "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)",
+            "  adlayer sph --times 0.5,1.05 --out out/sph                 # N = 1000, the paper's run\n"
+            "  adlayer sph --times 1 --set sph_particles=4000 --set sph_timestep=rkl2 --out out/n4k\n"
+            "  adlayer sph --times 1 --out out/m --frames out/m/frames --frame-every 20 --layout particles\n",
+            define_sph);

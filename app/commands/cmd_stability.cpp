@@ -5,6 +5,7 @@
 // flux integral sum m B / rho_i) and bared ions. Writes a docs/stability.md-style table.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,32 +26,24 @@ double relative_change(double a, double b) {
   return a != 0 ? std::fabs(b - a) / std::fabs(a) : std::fabs(b - a);
 }
 
-int run_stability(const std::vector<std::string>& args, const std::string& command_line) {
+struct StabilityArgs {
   bool quick = false;
-  std::vector<double> alpha0 = {0.1, 1, 10}, eps_factor = {0, 1, 100}, c_factor = {0.01, 0.1, 1};
-  std::vector<long> ns;
-  std::string markdown, t_spec;
+  std::string alpha0 = "0.1,1,10", eps = "0,1,100", c = "0.01,0.1,1", n, t, markdown;
   double max_wall = -1;
+  std::vector<std::string> sets;
+};
+
+int run_stability(const StabilityArgs& args, const std::string& command_line) {
+  const bool quick = args.quick;
+  const std::vector<double> alpha0 = app::split_numbers(args.alpha0),
+                            eps_factor = app::split_numbers(args.eps),
+                            c_factor = app::split_numbers(args.c);
+  std::vector<long> ns;
+  for (double n : app::split_numbers(args.n)) ns.push_back(long(n));
+  std::string markdown = args.markdown, t_spec = args.t;
+  double max_wall = args.max_wall;
   Params base;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return app::option_value(args, i); };
-    if (a == "--quick") quick = true;
-    else if (a == "--markdown") markdown = value();
-    else if (a == "--N") ns = parse_counts(a, value());
-    else if (a == "--alpha0") alpha0 = parse_reals(a, value(), 0);
-    else if (a == "--eps") eps_factor = parse_reals(a, value(), 0);
-    else if (a == "--C") c_factor = parse_reals(a, value(), 0);
-    else if (a == "--t") t_spec = value();
-    else if (a == "--max-wall") max_wall = parse_real(a, value(), 0);
-    else if (a == "--set") {
-      try {
-        base.assign(value());
-      } catch (const ParamError& e) {  // a usage error: exit 2 like the run commands
-        throw app::UsageError(std::string("--set: ") + e.what());
-      }
-    } else throw app::UsageError("unknown option '" + a + "'");
-  }
+  app::apply_sets(args.sets, base);
   if (ns.empty()) ns = quick ? std::vector<long>{250} : std::vector<long>{250, 16000};
   if (t_spec.empty()) t_spec = quick ? "0.2" : "1";
   if (max_wall < 0) max_wall = quick ? 30 : 120;
@@ -153,10 +146,30 @@ int run_stability(const std::vector<std::string>& args, const std::string& comma
   }
   return 0;
 }
+app::Runner define_stability(CLI::App& app) {
+  auto a = std::make_shared<StabilityArgs>();
+  app.add_flag("--quick", a->quick, "the small matrix: N = 250, t~ = 0.2, 30 s per run");
+  app.add_option("--N", a->n, "SPH particle numbers (default 250,16000; --quick 250)")
+      ->type_name("N1,N2,...")->check(app::number_list(1, true));
+  app.add_option("--alpha0", a->alpha0, "alpha0 values (field strength, eq. 2)")
+      ->type_name("A1,A2,...")->check(app::number_list(0))->capture_default_str();
+  app.add_option("--eps", a->eps, "eps' (ion_c_prime) as factors of the paper's value")
+      ->type_name("F1,F2,...")->check(app::number_list(0))->capture_default_str();
+  app.add_option("--C", a->c, "the ionisation coefficient C (ion_c) as factors of the paper's "
+                 "value")->type_name("F1,F2,...")->check(app::number_list(0))->capture_default_str();
+  app.add_option("--t", a->t, "end time in t~ or years with 'yr' (default 1; --quick 0.2)");
+  app.add_option("--max-wall", a->max_wall, "wall-time budget per run in seconds (default 120; "
+                 "--quick 30)")->type_name("S")->check(app::number_in(0, 1e9));
+  app::add_set_option(app, a->sets);
+  app.add_option("--markdown", a->markdown, "write the table as Markdown")->type_name("FILE");
+  return [a](const std::string& command_line) { return run_stability(*a, command_line); };
+}
 }  // namespace
 
 ADL_COMMAND("stability",
             "[--quick] [--N 250,16000] [--alpha0 0.1,1,10] [--eps 0,1,100] [--C 0.01,0.1,1] [--t T] "
             "[--max-wall S] [--set NAME=VALUE]... [--markdown FILE]",
             "the hard-case matrix of issue 7 (eps' and C as factors of the paper's values): "
-            "outcome, steps, wall, conservation drift and bared ions per run", run_stability);
+            "outcome, steps, wall, conservation drift and bared ions per run", "  adlayer stability --quick\n"
+            "  adlayer stability --N 1000 --alpha0 1,4 --eps 1 --C 0.1,1 --markdown out/stab.md\n",
+            define_stability);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,39 +21,37 @@ using namespace adl::app;
 
 using window::ViewOptions;
 
-ViewOptions parse_view_options(const std::vector<std::string>& args) {
-  ViewOptions o;
-  auto number = [](const std::string& opt, const std::string& text) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(text, &used);
-      if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    throw UsageError(opt + " needs a number, got '" + text + "'");
-  };
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&] { return option_value(args, i); };
-    if (a == "--set") o.sets.push_back(value());
-    else if (a == "--out") o.out_dir = value();
-    else if (a == "--size") parse_size(value(), o.width, o.height);
-    else if (a == "--layout") o.layout = value();
-    else if (a == "--units") {
-      const std::string u = value();
-      if (u != "tilde" && u != "physical") throw UsageError("--units: tilde or physical, got '" + u + "'");
-      o.physical = u == "physical";
-    } else if (a == "--paused") o.start_paused = true;
-    else if (a == "--speed") o.speed = number(a, value());
-    else if (a == "--step") o.step = number(a, value());
-    else if (a == "--hold-at") o.hold_at = number(a, value());
-    else if (a == "--dump-frame") o.dump_frame = value();
-    else if (a == "--dump-headless") o.dump_headless = value();
-    else if (a == "--print-controls") o.print_controls = true;
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (o.scene.empty()) o.scene = a;
-    else throw UsageError("only one scene file may be given");
-  }
+void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::string& units) {
+  app.add_option("scene", o.scene, "a Lua scene to run in the window")->type_name("SCENE.lua");
+  add_set_option(app, o.sets);
+  app.add_option("--out", o.out_dir, "folder for the scene's files")->type_name("DIR")
+      ->capture_default_str();
+  app.add_option("--size", size, "window size in pixels, WxH (default 1280x720)")->type_name("WxH");
+  std::string layouts;
+  for (const auto& l : render::layout_names()) layouts += (layouts.empty() ? "" : ", ") + l;
+  app.add_option("--layout", o.layout, "frame layout; allowed: " + layouts)
+      ->check(CLI::IsMember(render::layout_names()))->capture_default_str();
+  app.add_option("--units", units, "axis units: tilde or physical (AU, kg/m^3, nT, km/s)")
+      ->check(CLI::IsMember({"tilde", "physical"}))->capture_default_str();
+  app.add_flag("--paused", o.start_paused, "start paused");
+  const CLI::Validator real = number_in(-1e300, 1e300);
+  app.add_option("--speed", o.speed, "simulated t~ per second of wall time (> 0)")
+      ->type_name("T_PER_S")->check(real)->capture_default_str();
+  app.add_option("--step", o.step, "t~ of one step; the window shows a new state every step (> 0)")
+      ->type_name("T")->check(real)->capture_default_str();
+  app.add_option("--hold-at", o.hold_at, "pause when t~ reaches T (tests, demonstrations)")
+      ->type_name("T")->check(real);
+  app.add_option("--dump-frame", o.dump_frame, "at the hold: write the window's pixels")
+      ->type_name("FILE.png");
+  app.add_option("--dump-headless", o.dump_headless, "at the hold: the same state rendered "
+                 "headlessly")->type_name("FILE.png");
+  app.add_flag("--print-controls", o.print_controls, "print the controls panel's sliders");
+}
+
+// After parsing: the checks that need all options, before a window opens.
+ViewOptions resolve(ViewOptions o, const std::string& size, const std::string& units) {
+  if (!size.empty()) parse_size(size, o.width, o.height);
+  o.physical = units == "physical";
   if (!(o.speed > 0) || !(o.step > 0)) throw UsageError("--speed and --step must be positive");
   Params checked;  // --set is refused here, before a window opens
   for (const auto& nv : o.sets) {
@@ -70,8 +69,7 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
   return o;
 }
 
-int run_view(const std::vector<std::string>& args, const std::string&) {
-  const ViewOptions o = parse_view_options(args);
+int run_view(const ViewOptions& o) {
   prepare_out_dir(o.out_dir);
   try {
     return window::show(o);
@@ -82,6 +80,12 @@ int run_view(const std::vector<std::string>& args, const std::string&) {
     return 1;
   }
 }
+Runner define_view(CLI::App& app) {
+  auto o = std::make_shared<ViewOptions>();
+  auto size = std::make_shared<std::string>(), units = std::make_shared<std::string>("tilde");
+  add_view_options(app, *o, *size, *units);
+  return [o, size, units](const std::string&) { return run_view(resolve(*o, *size, *units)); };
+}
 }  // namespace
 
 ADL_COMMAND("view",
@@ -89,4 +93,5 @@ ADL_COMMAND("view",
             "[--units tilde|physical] [--paused] [--speed T_PER_S] [--step T] [--hold-at T] "
             "[--dump-frame FILE.png] [--dump-headless FILE.png] [--print-controls]",
             "the scene live in a window (SDL2): play, pause, step, parameter sliders, PNG, movie",
-            run_view);
+            "  adlayer view fig2\n  adlayer view scenes/fig3.lua --layout particles --speed 0.5 --paused\n",
+            define_view);

@@ -1,16 +1,26 @@
 #pragma once
-// adlayer's sub-commands. Each lives in its own app/cmd_*.cpp and registers
-// itself with a static ADL_COMMAND(...) so main() can list and dispatch them.
+// adlayer's sub-commands. Each lives in its own app/commands/cmd_*.cpp and registers itself
+// with a static ADL_COMMAND(...) so main() can list, describe and dispatch them. A command's
+// `define` adds its options to a CLI11 app (bound to its own state) and returns the function
+// that runs it after parsing.
+#include <functional>
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace adl::app {
+
+using Runner = std::function<int(const std::string& command_line)>;
 
 struct Command {
   std::string name;
-  std::string usage;    // one line: arguments
-  std::string summary;  // one line: what it does
-  int (*run)(const std::vector<std::string>& args, const std::string& command_line);
+  std::string usage;     // one line: the synopsis after "adlayer NAME"
+  std::string summary;   // one line: what it does
+  std::string examples;  // shown at the end of `adlayer NAME --help`
+  Runner (*define)(CLI::App& app);
 };
 
 std::vector<Command>& command_registry();
@@ -18,6 +28,12 @@ std::vector<Command>& command_registry();
 struct CommandRegistration {
   explicit CommandRegistration(Command c) { command_registry().push_back(std::move(c)); }
 };
+
+// Parses args (without the program and command names) for `c` with CLI11 and runs it: the
+// exit status (0; 1 a failed run or output; 2 a usage error, with the message on stderr).
+int dispatch(const Command& c, const std::vector<std::string>& args, const std::string& command_line);
+// `adlayer --version`: version, git commit, build type and the libraries' versions.
+std::string version_text();
 
 }  // namespace adl::app
 

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 #include "app/cli.hpp"
 #include "app/pictures/picture_output.hpp"
 #include "app/pictures/profile_frames.hpp"
+#include "app/session/progress.hpp"
 #include "app/session/run.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/profile_h5.hpp"
@@ -13,9 +15,9 @@
 
 namespace adl::app {
 
-int run_profile_command(const ProfileCommand& c, const std::vector<std::string>& args,
-                        const std::string& command_line) {
-  RunOptions o = parse_run_options(args);
+namespace {
+int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::string& command_line) {
+  finish_run_options(o);
   if (o.time_specs.empty()) throw UsageError("--times T1,T2,... is required");
   if (o.render.frame_every > 0)
     throw UsageError("--frame-every: " + c.solver +
@@ -34,8 +36,12 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
   summary.columns.insert(summary.columns.end(), {"steps", "wall_s"});
   std::vector<Profile> profiles;
   const auto start = std::chrono::steady_clock::now();
+  ProgressBar bar(o.quiet, o.warn_wall);
+  bar.start(solver->time(), o.times().back(), c.solver);
+  solver->set_progress_hook([&bar](double now) { bar.update(now); });
   for (double t : o.times()) {
     solver->advance_to(t);
+    bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Profile p = solver->profile();
     const Diagnostics d = solver->diagnostics();
@@ -60,6 +66,7 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
       pictures.add(solver_frame(c.solver, o.params, u, o.render.physical_units, initial, p, d, first, log));
     profiles.push_back(p);
   }
+  solver->set_progress_hook(nullptr);
   io::write_table_csv(o.out_dir + "/" + c.solver + "_summary.csv", summary);
   io::write_profiles_h5(o.out_dir + "/" + c.solver + ".h5", c.solver, profiles, summary, o.params,
                         command_line);
@@ -68,6 +75,13 @@ int run_profile_command(const ProfileCommand& c, const std::vector<std::string>&
               profiles.size(), c.solver.c_str(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
   pictures.finish();
   return 0;
+}
+}  // namespace
+
+Runner define_profile_command(CLI::App& app, const ProfileCommand& c) {
+  auto o = std::make_shared<RunOptions>();
+  add_run_options(app, *o);
+  return [c, o](const std::string& command_line) { return run_profile_command(c, *o, command_line); };
 }
 
 }  // namespace adl::app

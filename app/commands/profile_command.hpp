@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands/commands.hpp"
 #include "solver/core/params.hpp"
 #include "solver/core/solver.hpp"
 
@@ -18,7 +19,7 @@ struct ProfileCommand {
   std::function<std::string(const Params&)> banner;  // optional first line
 };
 
-int run_profile_command(const ProfileCommand& command, const std::vector<std::string>& args,
-                        const std::string& command_line);
+// Adds the run options to `app` (app/cli.hpp) and returns the run (app/commands/commands.hpp).
+Runner define_profile_command(CLI::App& app, const ProfileCommand& command);
 
 }  // namespace adl::app
