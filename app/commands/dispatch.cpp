@@ -24,7 +24,8 @@ std::string usage_line(const Command& c) { return "usage: adlayer " + c.name + "
 
 // Arguments CLI11 did not take: options no command knows, or a stray word.
 void refuse_extras(const CLI::App& app) {
-  const std::vector<std::string> rest = app.remaining();
+  std::vector<std::string> rest = app.remaining();
+  rest.erase(std::remove(rest.begin(), rest.end(), "--"), rest.end());  // CLI11 keeps the mark
   if (rest.empty()) return;
   if (rest[0].size() > 1 && rest[0][0] == '-') throw UsageError("unknown option '" + rest[0] + "'");
   throw UsageError("unexpected argument '" + rest[0] + "'");
