@@ -56,8 +56,8 @@ TEST(Progress, QuietOnATerminalAndSilentWhenNotATerminal) {
   EXPECT_FALSE(has(quiet.output, "ETA")) << quiet.output;
   EXPECT_FALSE(has(quiet.output, "\r")) << quiet.output;
   const fs::path err = out.string() + ".stderr";
-  const CommandResult piped = run_command(std::string(ADL_BINARY) + " " + kSlowFd + " --out " +
-                                          out.string() + " 2> " + err.string());
+  const CommandResult piped = run_command("(" + std::string(ADL_BINARY) + " " + kSlowFd + " --out " +
+                                          out.string() + " 2> " + err.string() + ")");
   ASSERT_EQ(piped.code, 0) << piped.output;
   EXPECT_EQ(read_file(err), "");
 }
@@ -84,7 +84,7 @@ TEST(Progress, GridAndSphAndScenesToo) {
 
 // stderr alone of adlayer ARGS (stdout discarded), not on a terminal.
 std::string stderr_of(const std::string& args, const fs::path& file, int* code) {
-  *code = run_command(std::string(ADL_BINARY) + " " + args + " > /dev/null 2> " + file.string()).code;
+  *code = run_command("(" + std::string(ADL_BINARY) + " " + args + " > /dev/null 2> " + file.string() + ")").code;
   return read_file(file);
 }
 
