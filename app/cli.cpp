@@ -81,7 +81,7 @@ void add_frame_options(CLI::App& app, RenderOptions& r) {
   std::string layouts;
   for (const auto& l : render::layout_names()) layouts += (layouts.empty() ? "" : ", ") + l;
   app.add_option("--layout", r.layout, "frame layout; allowed: " + layouts)
-      ->check(CLI::IsMember(render::layout_names()))->capture_default_str()->group(g);
+      ->check(one_of(render::layout_names()))->capture_default_str()->group(g);
   app.add_option_function<std::string>("--size", [&r](const std::string& s) {
     parse_size(s, r.width, r.height);
   }, "frame size in pixels, WxH with W, H in 16..8192 (default 1280x720)")->type_name("WxH")
@@ -89,7 +89,7 @@ void add_frame_options(CLI::App& app, RenderOptions& r) {
   app.add_option_function<std::string>("--units", [&r](const std::string& u) {
     r.physical_units = u == "physical";
   }, "axis units: tilde (Shu's units) or physical (AU, kg/m^3, nT, km/s) (default tilde)")
-      ->check(CLI::IsMember({"tilde", "physical"}))->type_name("U")->group(g);
+      ->check(one_of({"tilde", "physical"}))->type_name("U")->group(g);
 }
 }  // namespace
 
@@ -101,6 +101,18 @@ CLI::Validator number_in(double lo, double hi) {
 CLI::Validator whole_in(long lo, long hi) {
   return CLI::Validator([lo, hi](std::string& s) { return check_number(s, double(lo), double(hi), true); },
                         "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+CLI::Validator one_of(std::vector<std::string> names) {
+  std::string braces, words;
+  for (const auto& n : names) {
+    braces += (braces.empty() ? "" : ",") + n;
+    words += (words.empty() ? "" : ", ") + n;
+  }
+  return CLI::Validator([names, words](std::string& s) -> std::string {
+    if (std::find(names.begin(), names.end(), s) != names.end()) return "";
+    return "'" + s + "' is not allowed; allowed are " + words;
+  }, "{" + braces + "}");
 }
 
 std::vector<double> split_numbers(const std::string& list) {

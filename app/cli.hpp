@@ -54,6 +54,8 @@ void apply_sets(const std::vector<std::string>& sets, Params& params);
 // (no hex, inf, nan, trailing text) in [lo, hi], and whole numbers in [lo, hi].
 CLI::Validator number_in(double lo, double hi);
 CLI::Validator whole_in(long lo, long hi);
+// One of `names` (a choice): "'X' is not allowed; allowed are a, b, c"; shown as {a,b,c}.
+CLI::Validator one_of(std::vector<std::string> names);
 // A comma-separated list whose every item is a strict decimal >= lo (e.g. 0.1,1,10).
 CLI::Validator number_list(double lo, bool whole = false);
 std::vector<double> split_numbers(const std::string& list);

@@ -80,12 +80,12 @@ Options resolve(const Specs& s, Options o) {
 
 void add_options(CLI::App& app, Specs& s, Options& o) {
   app.add_option("--solver", s.solver, "which solver to time")
-      ->check(CLI::IsMember({"sph", "grid", "fd", "all"}))->capture_default_str();
+      ->check(app::one_of({"sph", "grid", "fd", "all"}))->capture_default_str();
   app.add_option("--N", s.n, "resolutions: SPH particles, grid or fd points (default per "
                  "solver)")->type_name("N1,N2,...")->check(app::number_list(1, true));
   app.add_option("--methods", o.methods, "SPH time-step methods; allowed: " + join(sph_methods()))
       ->type_name("M1,M2,...")->delimiter(',')->allow_extra_args(false)
-      ->check(CLI::IsMember(sph_methods()))->capture_default_str();
+      ->check(app::one_of(sph_methods()))->capture_default_str();
   app.add_option("--t", s.t, "end time in t~ (or years with a 'yr' suffix)")->capture_default_str();
   app.add_option("--repeats", o.repeats, "runs per case (the median wall time is reported)")
       ->check(app::whole_in(1, 1000))->capture_default_str();

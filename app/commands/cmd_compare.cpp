@@ -84,7 +84,7 @@ app::Runner define_compare(CLI::App& app) {
                  "all)")->type_name("Z")->check(app::number_in(0, 1e300));
   app.add_option("--tol", a->tol, "exit 1 when the --norm of a field exceeds T (default: no "
                  "check)")->type_name("T")->check(app::number_in(0, 1e300));
-  app.add_option("--norm", a->norm, "the norm --tol checks")->check(CLI::IsMember(norm_names()))
+  app.add_option("--norm", a->norm, "the norm --tol checks")->check(app::one_of(norm_names()))
       ->capture_default_str();
   return [a](const std::string&) { return run_compare(*a); };
 }

@@ -160,11 +160,11 @@ app::Runner define_linear(CLI::App& app) {
   app.add_option("--k", s->k, "wavenumbers KMIN:KMAX:N, 0 < KMIN < KMAX, N in 3..2000 points "
                  "(default 0.05:1.6:32)")->type_name("KMIN:KMAX:N");
   app.add_option("--k-units", s->k_units, "unit of k: zinf (1/z_inf, the layer's half-thickness) "
-                 "or tilde (1/z~)")->check(CLI::IsMember({"zinf", "tilde"}))->capture_default_str();
+                 "or tilde (1/z~)")->check(app::one_of({"zinf", "tilde"}))->capture_default_str();
   app.add_option("--parity", s->parity, "even (sausage) or odd (kink) modes, or both")
-      ->check(CLI::IsMember({"even", "odd", "both"}))->capture_default_str();
+      ->check(app::one_of({"even", "odd", "both"}))->capture_default_str();
   app.add_option("--flux", s->flux, "frozen flux, with the ambipolar drift, or both")
-      ->check(CLI::IsMember({"frozen", "drift", "both"}))->capture_default_str();
+      ->check(app::one_of({"frozen", "drift", "both"}))->capture_default_str();
   app.add_option("--nz", a->options.nz, "grid points across the layer")
       ->check(app::whole_in(16, 4000))->capture_default_str();
   app.add_option("--z-max", a->options.z_max, "the grid's extent in z_inf")

@@ -72,7 +72,7 @@ Runner define_sweep(CLI::App& app) {
                  "sweep_summary.csv, sweep.png (or the emitted files)")->type_name("DIR")->required();
   app.add_option("--emit", a->emit, "none: run here; slurm: write a Slurm job-array script; "
                  "parallel: write a GNU parallel task list")
-      ->check(CLI::IsMember({"none", "slurm", "parallel"}))->capture_default_str();
+      ->check(app::one_of({"none", "slurm", "parallel"}))->capture_default_str();
   app.add_option("--column", a->column, "the summary column of the figure (default B_c, sph: "
                  "B_c_tilde)")->type_name("NAME");
   app.add_option("--slurm-time", a->slurm_time, "#SBATCH --time of each array task")

@@ -30,9 +30,9 @@ void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::str
   std::string layouts;
   for (const auto& l : render::layout_names()) layouts += (layouts.empty() ? "" : ", ") + l;
   app.add_option("--layout", o.layout, "frame layout; allowed: " + layouts)
-      ->check(CLI::IsMember(render::layout_names()))->capture_default_str();
+      ->check(app::one_of(render::layout_names()))->capture_default_str();
   app.add_option("--units", units, "axis units: tilde or physical (AU, kg/m^3, nT, km/s)")
-      ->check(CLI::IsMember({"tilde", "physical"}))->capture_default_str();
+      ->check(app::one_of({"tilde", "physical"}))->capture_default_str();
   app.add_flag("--paused", o.start_paused, "start paused");
   const CLI::Validator real = number_in(-1e300, 1e300);
   app.add_option("--speed", o.speed, "simulated t~ per second of wall time (> 0)")
