@@ -54,8 +54,8 @@ void add_scene_options(CLI::App& app, SceneOptions& o, bool is_run) {
                                            "scene's own set() of it is ignored (repeatable)");
   app.add_option("--out", o.out_dir, "folder for the scene's files (frame(), snapshot(), ...)")
       ->type_name("DIR");
-  app.add_option("--restart", o.restart, "start from a snapshot written by snapshot() or a "
-                 "run command")->type_name("SNAPSHOT.h5");
+  app.add_option("--restart", o.restart, "start from a snapshot written by a scene's snapshot() "
+                 "(docs/file-format.md)")->type_name("SNAPSHOT.h5");
   if (is_run) app.add_flag("--quiet", o.quiet, "no progress line on stderr");
 }
 
