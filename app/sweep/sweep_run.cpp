@@ -61,6 +61,7 @@ std::vector<Outcome> run_local(const Plan& plan, int jobs) {
   std::vector<Outcome> out(plan.cases.size());
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
   size_t next = 0, done = 0;
+  const Clock::time_point sweep_start = Clock::now();
   while (done < plan.cases.size()) {
     while (next < plan.cases.size() && int(running.size()) < jobs) {
       running[start_case(plan, plan.cases[next])] = {next, Clock::now()};
@@ -76,7 +77,8 @@ std::vector<Outcome> run_local(const Plan& plan, int jobs) {
     if (it == running.end()) continue;  // not one of ours
     const auto [index, start] = it->second;
     running.erase(it);
-    out[index] = {exit_status(status), std::chrono::duration<double>(Clock::now() - start).count()};
+    out[index] = {exit_status(status), std::chrono::duration<double>(Clock::now() - start).count(),
+                  std::chrono::duration<double>(start - sweep_start).count()};
     ++done;
     const Case& c = plan.cases[index];
     std::printf("sweep: [%zu/%zu] case %zu (%s): %s in %.2f s%s\n", done, plan.cases.size(), index,

@@ -72,16 +72,16 @@ std::string write_summary(const Plan& plan, const std::vector<Outcome>& outcomes
   std::ostringstream s;
   s << "case,folder";
   for (const Axis& a : plan.axes) s << "," << csv_field(a.name);
-  s << ",exit_status,process_wall_s";
+  s << ",exit_status,process_wall_s,start_s";
   for (const auto& col : columns) s << "," << csv_field(col);
   s << "\n";
   for (size_t i = 0; i < plan.cases.size(); ++i) {
     const Case& c = plan.cases[i];
     s << c.index << "," << csv_field(c.folder);
     for (const auto& nv : c.values) s << "," << csv_field(nv.second);
-    char wall[32];
-    std::snprintf(wall, sizeof wall, "%.4g", outcomes[i].wall_s);
-    s << "," << outcomes[i].exit_status << "," << wall;
+    char times[64];
+    std::snprintf(times, sizeof times, "%.6f,%.6f", outcomes[i].wall_s, outcomes[i].start_s);
+    s << "," << outcomes[i].exit_status << "," << times;
     for (const auto& col : columns) {
       std::string v;
       for (size_t k = 0; k < rows[i].columns.size() && k < rows[i].values.size(); ++k)

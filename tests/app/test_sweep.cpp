@@ -3,6 +3,7 @@
 // checked (bash -n, the array range, one line per case; one emitted line is run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -68,6 +69,29 @@ TEST(Sweep, TwoByTwoFdRunsLocallyWithFoldersSummaryAndFigure) {
   EXPECT_NE(fields(summary[1])[index_of(header, "B_c")], fields(summary[3])[index_of(header, "B_c")]);
   ASSERT_TRUE(fs::exists(out / "sweep.png"));
   EXPECT_GT(fs::file_size(out / "sweep.png"), 5000u);
+}
+
+TEST(Sweep, RunsAtMostJobsCasesAtOnce) {
+  const fs::path out = adl::testing::unique_temp_dir("sweep_jobs");
+  const CommandResult r = run_adlayer("sweep --set alpha0=0.5,1,2,4,8 --jobs 2 --out " + out.string() +
+                                      " -- fd --set fd_points=2000 --times 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<std::string> summary = lines_of(out / "sweep_summary.csv");
+  ASSERT_EQ(summary.size(), 6u);
+  const std::vector<std::string> header = fields(summary[0]);
+  std::vector<double> start, end;
+  for (size_t i = 1; i < summary.size(); ++i) {
+    const std::vector<std::string> row = fields(summary[i]);
+    start.push_back(std::stod(row[index_of(header, "start_s")]));
+    end.push_back(start.back() + std::stod(row[index_of(header, "process_wall_s")]));
+  }
+  size_t most = 0;
+  for (size_t i = 0; i < start.size(); ++i) {  // cases running when case i started
+    size_t running = 0;
+    for (size_t k = 0; k < start.size(); ++k) running += start[k] <= start[i] && end[k] > start[i];
+    most = std::max(most, running);
+  }
+  EXPECT_EQ(most, 2u);  // two at once, never three
 }
 
 TEST(Sweep, AFailingCaseShowsItsStatusAndTheSweepExitsOne) {
