@@ -136,9 +136,9 @@ TEST(Sweep, EmitsASlurmJobArrayThatBashAccepts) {
 }
 
 TEST(Sweep, EmitsAGnuParallelListWithOneRunnableLinePerCase) {
-  const fs::path out = adl::testing::unique_temp_dir("sweep_parallel");
+  const fs::path out = adl::testing::unique_temp_dir("sweep parallel");  // a space: quoted lines
   const CommandResult r = run_adlayer("sweep --set alpha0=0.5,2 --set fd_points=200,300,400 --emit parallel "
-                                      "--out " + out.string() + " -- fd --times 0.5");
+                                      "--out '" + out.string() + "' -- fd --times 0.5");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::vector<std::string> tasks = lines_of(out / "sweep_tasks.txt");
   ASSERT_EQ(tasks.size(), 6u);
@@ -146,6 +146,16 @@ TEST(Sweep, EmitsAGnuParallelListWithOneRunnableLinePerCase) {
   const CommandResult one = run_command(tasks[1]);  // a line runs as it stands
   ASSERT_EQ(one.code, 0) << one.output;
   EXPECT_TRUE(fs::exists(out / "1_alpha0=0.5_fd_points=300" / "fd_summary.csv"));
+}
+
+TEST(Sweep, AChoiceAxisRunsAndSaysWhyThereIsNoFigure) {
+  const fs::path out = adl::testing::unique_temp_dir("sweep_choice");
+  const CommandResult r = run_adlayer("sweep --set energy_equation=false,true --out " + out.string() +
+                                      " -- fd --set fd_points=200 --times 0.5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "no figure: energy_equation's values are not numbers")) << r.output;
+  EXPECT_FALSE(fs::exists(out / "sweep.png"));
+  EXPECT_EQ(lines_of(out / "sweep_summary.csv").size(), 3u);
 }
 
 TEST(Sweep, RefusesBadInputWithExitTwo) {
