@@ -135,6 +135,20 @@ TEST(Sweep, EmitsASlurmJobArrayThatBashAccepts) {
   EXPECT_EQ(task.output, cases[4] + "\n");
 }
 
+TEST(Sweep, TheSlurmScriptRunsItsTaskOutsideSlurm) {
+  const fs::path out = adl::testing::unique_temp_dir("sweep_slurm_task");
+  ASSERT_EQ(run_adlayer("sweep --set alpha0=0.5,2 --emit slurm --out " + out.string() +
+                        " -- fd --set fd_points=200 --times 0.5").code, 0);
+  const fs::path script = out / "sweep.slurm";
+  const CommandResult task = run_command("SLURM_ARRAY_TASK_ID=1 bash " + script.string());
+  ASSERT_EQ(task.code, 0) << task.output;
+  EXPECT_TRUE(fs::exists(out / "1_alpha0=2" / "fd_summary.csv"));
+  EXPECT_FALSE(fs::exists(out / "0_alpha0=0.5"));  // only its own case
+  const CommandResult past = run_command("SLURM_ARRAY_TASK_ID=2 bash " + script.string());
+  EXPECT_EQ(past.code, 2) << past.output;
+  EXPECT_TRUE(has(past.output, "no case 2")) << past.output;
+}
+
 TEST(Sweep, EmitsAGnuParallelListWithOneRunnableLinePerCase) {
   const fs::path out = adl::testing::unique_temp_dir("sweep parallel");  // a space: quoted lines
   const CommandResult r = run_adlayer("sweep --set alpha0=0.5,2 --set fd_points=200,300,400 --emit parallel "
