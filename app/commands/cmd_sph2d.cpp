@@ -5,11 +5,13 @@
 // writes a restart file at the end, --restart FILE continues one.
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "app/cli.hpp"
 #include "app/commands/commands.hpp"
 #include "app/pictures/layer2d_map.hpp"
+#include "app/session/progress.hpp"
 #include "render/output.hpp"
 #include "solver/io/csv.hpp"
 #include "solver/io/snapshot_h5.hpp"
@@ -35,11 +37,16 @@ void write_particles(const std::string& dir, const std::string& label,
   io::write_table_csv(dir + "/sph2d_ions_t" + label + ".csv", i);
 }
 
-int run_sph2d(const std::vector<std::string>& args, const std::string& command_line) {
-  app::RunOptions o = app::parse_run_options(args, {"--snapshot", "--restart"});
+struct Sph2dArgs {
+  app::RunOptions run;
   std::string snapshot_path, restart_path;
-  for (size_t k = 0; k + 1 < o.extra.size(); k += 2)
-    (o.extra[k] == "--snapshot" ? snapshot_path : restart_path) = o.extra[k + 1];
+};
+
+int run_sph2d(Sph2dArgs& a, const std::string& command_line) {
+  app::RunOptions& o = a.run;
+  app::finish_run_options(o);
+  const std::string& snapshot_path = a.snapshot_path;
+  const std::string& restart_path = a.restart_path;
   if (o.time_specs.empty()) throw app::UsageError("--times T1,T2,... is required");
   app::prepare_out_dir(o.out_dir);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -68,8 +75,12 @@ int run_sph2d(const std::vector<std::string>& args, const std::string& command_l
   const bool frames = !o.render.frames_dir.empty();
   if (frames) app::prepare_out_dir(o.render.frames_dir);
   render::Image last;
+  app::ProgressBar bar(o.quiet, o.warn_wall);  // on stderr, on a terminal
+  bar.start(s.time(), o.times().back(), "sph2d");
+  s.set_progress_hook([&bar](double now) { bar.update(now); });
   for (double t : o.times()) {
     s.advance_to(t);
+    bar.finish();
     const Diagnostics d = s.diagnostics();
     const std::string label = io::time_label(t);
     io::write_profile_csv(o.out_dir + "/sph2d_profile_t" + label + ".csv", s.profile(), c.tilde);
@@ -87,6 +98,7 @@ int run_sph2d(const std::vector<std::string>& args, const std::string& command_l
       if (frames) render::write_png(o.render.frames_dir + "/sph2d_t" + label + ".png", last);
     }
   }
+  s.set_progress_hook(nullptr);
   io::write_table_csv(o.out_dir + "/sph2d_summary.csv", summary);
   if (!o.render.png_path.empty()) render::write_png(o.render.png_path, last);
   if (!snapshot_path.empty())
@@ -95,9 +107,31 @@ int run_sph2d(const std::vector<std::string>& args, const std::string& command_l
               o.out_dir.c_str());
   return 0;
 }
+
+app::Runner define_sph2d(CLI::App& app) {
+  auto a = std::make_shared<Sph2dArgs>();
+  app::RunOptions& o = a->run;
+  app::add_run_options(app, o, app::kParams | app::kTimes | app::kOut | app::kProgress);
+  const char* g = "Pictures (docs/rendering.md)";
+  app.add_option("--frames", o.render.frames_dir, "write the density map per output time into DIR")
+      ->type_name("DIR")->group(g);
+  app.add_option("--png", o.render.png_path, "write the last density map as a PNG")
+      ->type_name("FILE")->group(g);
+  app.add_option_function<std::string>("--size", [a](const std::string& spec) {
+    app::parse_size(spec, a->run.render.width, a->run.render.height);
+  }, "map size in pixels, WxH with W, H in 16..8192 (default 1280x720)")->type_name("WxH")->group(g);
+  app.add_option("--snapshot", a->snapshot_path, "write a restart file at the end")
+      ->type_name("FILE");
+  app.add_option("--restart", a->restart_path, "continue an sph2d snapshot (its parameters "
+                 "replace --set)")->type_name("FILE");
+  return [a](const std::string& command_line) { return run_sph2d(*a, command_line); };
+}
 }  // namespace
 
 ADL_COMMAND("sph2d",
             "[--set NAME=VALUE]... --times T1,T2,... --out DIR [--frames DIR] [--png FILE] "
             "[--size WxH] [--snapshot FILE] [--restart FILE]",
-            "two-fluid SPH of the layer in two dimensions (x, z): fragmentation", run_sph2d);
+            "two-fluid SPH of the layer in two dimensions (x, z): fragmentation",
+            "  adlayer sph2d --times 1,2 --out out/sph2d --png out/sph2d/map.png\n"
+            "  adlayer sph2d --times 4 --out out/s2 --restart out/sph2d/s.h5 --snapshot out/s2/s.h5\n",
+            define_sph2d);

@@ -12,7 +12,7 @@ using Result = adl::testing::CommandResult;
 Result run(const std::string& args) { return adl::testing::run_adlayer(args); }
 bool has(const Result& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
-const char* const kCommands[] = {"fd", "grid", "sph", "run", "console", "figures", "compare",
+const char* const kCommands[] = {"fd", "grid", "sph", "sph2d", "run", "console", "figures", "compare",
                                  "params", "linear", "stability", "bench", "render-bench",
                                  "view", "sweep"};
 }  // namespace
