@@ -93,6 +93,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(adl_render STATIC ${ADL_RENDER_SOURCES})
 # Colour map data from matplotlib (python3-matplotlib), generated at configure time.
 find_program(ADL_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
 execute_process(COMMAND ${ADL_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/cmake/colormaps.py
                         ${CMAKE_BINARY_DIR}/generated/colormap_data.inc
                 RESULT_VARIABLE adl_colormaps_rc ERROR_VARIABLE adl_colormaps_err)

@@ -21,6 +21,15 @@ find_package(Eigen3 3.3 REQUIRED CONFIG)
 # draws (frame() and movie_start() are disabled there).
 file(GLOB session CONFIGURE_DEPENDS ${ADL_ROOT}/app/session/*.cpp ${ADL_ROOT}/app/pictures/*.cpp
      ${ADL_ROOT}/render/*.cpp)
+# render/colormap.cpp's data, generated as in the main build (cmake/colormaps.py)
+find_program(ADL_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
+execute_process(COMMAND ${ADL_SYSTEM_PYTHON} ${ADL_ROOT}/cmake/colormaps.py
+                        ${CMAKE_BINARY_DIR}/generated/colormap_data.inc
+                RESULT_VARIABLE adl_colormaps_rc)
+if(NOT adl_colormaps_rc EQUAL 0)
+  message(FATAL_ERROR "colour maps: /usr/bin/python3 with matplotlib is needed")
+endif()
 set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 # The solvers and io once, for both targets.
 add_library(fuzz_core OBJECT ${core})
@@ -29,7 +38,7 @@ target_compile_definitions(fuzz_core PUBLIC ADL_VERSION="fuzz")
 target_compile_options(fuzz_core PRIVATE -O1 -g ${flags})
 target_link_libraries(fuzz_core PUBLIC hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 Eigen3::Eigen)
 add_executable(fuzz_console fuzz_console.cpp $<TARGET_OBJECTS:fuzz_core> ${session} ${ADL_ROOT}/app/cli.cpp)
-target_include_directories(fuzz_console PRIVATE ${ADL_ROOT})
+target_include_directories(fuzz_console PRIVATE ${ADL_ROOT} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_console PRIVATE ADL_VERSION="fuzz" GL_GLEXT_PROTOTYPES)
 target_compile_options(fuzz_console PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_console PRIVATE ${flags})

@@ -12,6 +12,7 @@
 #include "solver/fd/fd_solver.hpp"
 #include "solver/grid/grid_solver.hpp"
 #include "solver/sph/sph_solver.hpp"
+#include "solver/sph2d/sph2d_solver.hpp"
 
 using namespace adl;
 
@@ -26,6 +27,11 @@ std::function<void(const Params&)> run_of(const std::string& solver, double t) {
       s = std::make_unique<FdSolver>(FdConfig::from(p));
     } else if (solver == "grid") {
       s = std::make_unique<GridSolver>(GridConfig::from(p));
+    } else if (solver == "sph2d") {
+      if (p.integer("sph2d_particles") == find_param("sph2d_particles")->default_value)
+        p.set("sph2d_particles", 1024.0);
+      p.set("sph2d_relax", 0.2);
+      s = std::make_unique<sph2d::Sph2dSolver>(p);
     } else {
       if (p.integer("sph_particles") == find_param("sph_particles")->default_value)
         p.set("sph_particles", 200.0);
@@ -45,6 +51,12 @@ const std::map<std::string, std::function<void(const Params&)>>& runs() {
       {"sph_neville_points", run_of("sph", 0.2)},
       {"sph_threads", run_of("sph", 0.2)},
       {"sph_max_steps", run_of("sph", 1e-5)},  // one step
+      {"sph2d_particles", run_of("sph2d", 0.05)},
+      {"sph2d_mode", run_of("sph2d", 0.05)},
+      {"sph2d_seed", run_of("sph2d", 0.05)},
+      {"sph2d_mesh_x", run_of("sph2d", 0.05)},
+      {"sph2d_mesh_z", run_of("sph2d", 0.05)},
+      {"sph2d_max_steps", run_of("sph2d", 1e-5)},  // one step
   };
   return r;
 }
