@@ -158,9 +158,54 @@ Quantity summary_quantity(const std::string& name, const TildeUnits& u, double s
   return unknown("unknown", "summary column " + name);
 }
 
+namespace {
+// The 2D layer's state in its layer units (solver/sph2d/sph2d_config.hpp): length z~, density
+// rho~, time t_dyn = u.dyn_time, velocity a = z~ / t_dyn.
+Quantity sph2d_state_quantity(const std::string& a, const TildeUnits& u) {
+  const std::string lu = "layer units (z~, rho~, B~, t_dyn)";
+  const double v = u.length / u.dyn_time, acc = v / u.dyn_time, mass = u.density * u.length * u.length;
+  struct Row {
+    const char* si;
+    double f;
+    const char* what;
+  };
+  static const std::map<std::string, int> index = {
+      {"n_x", 0}, {"n_z", 0}, {"i_x", 0}, {"i_z", 0}, {"n_h", 0}, {"i_h", 0},
+      {"n_vx", 1}, {"n_vz", 1}, {"i_vnx", 1}, {"i_vnz", 1}, {"i_vdx", 1}, {"i_vdz", 1}, {"n_vsig", 1},
+      {"n_ax", 2}, {"n_az", 2}, {"n_gx", 2}, {"n_gz", 2}, {"n_dragx", 2}, {"n_dragz", 2},
+      {"n_m", 3}, {"n_rho", 4}, {"i_rho_n", 4}, {"n_p", 5}, {"i_B", 6}, {"i_flux", 7},
+      {"i_fx", 8}, {"i_fz", 8}};
+  const Row rows[] = {{"m", u.length, "position or smoothing length"},
+                      {"m/s", v, "velocity (neutral, neutral at the ion, drift, or signal speed)"},
+                      {"m/s^2", acc, "acceleration (total, gravity or drag)"},
+                      {"kg/m", mass, "neutral particle mass per length along y"},
+                      {"kg/m^3", u.density, "neutral density by summation"},
+                      {"Pa", u.density * v * v, "neutral gas pressure"},
+                      {"T", u.B, "magnetic field (along y) by summation over the ions"},
+                      {"T m^2", u.B * u.length * u.length, "magnetic flux carried by the ion"},
+                      {"N/m", mass * acc, "magnetic pressure force on the ion's volume"}};
+  const auto it = index.find(a);
+  if (it != index.end()) {
+    const Row& r = rows[it->second];
+    return {lu, r.si, r.f, r.what + std::string(" (") + a + ")"};
+  }
+  if (a == "i_id") return number("ion identity");
+  if (a == "nb_start" || a == "nb_count" || a == "nb_index")
+    return number("each ion's neutral neighbours (" + a + ", CSR)");
+  if (a == "nb_weight") return number("the neutral neighbour's kernel weight (m / rho) W");
+  if (a == "n_omega" || a == "i_omega") return number("grad-h factor Omega");
+  if (a == "i_shepard") return number("sum of the neutral volumes' kernel weights at the ion");
+  if (a == "i_covering") return number("neutrals whose kernel reaches the ion (0: bared)");
+  if (a == "i_rho_i")
+    return unknown("rho~^(1/2) + eps~ rho~^(-2)", "drift denominator of eq. (19) at the ion");
+  return unknown(lu, "state array for an exact restart");
+}
+}  // namespace
+
 Quantity state_quantity(const std::string& solver, const std::string& array,
                         const std::string& units, const TildeUnits& u) {
   if (solver == "sph") return sph_state_quantity(array, units);
+  if (solver == "sph2d") return sph2d_state_quantity(array, u);
   if (solver == "fd" || solver == "grid") {
     if (array == "phi" || array == "phi_prev")
       return {kTilde + std::string(" (B~/rho~)"), "T m^3/kg", u.B / u.density,
