@@ -76,7 +76,13 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{0, false, 0.80, 4096}, Case{1, false, 0.30, 4096},
                       Case{1, false, 0.52, 4096}, Case{1, false, 0.40, 4096},
                       Case{1, true, 0.30, 4096}, Case{1, true, 0.52, 4096},
-                      Case{1, true, 0.40, 4096}));
+                      Case{1, true, 0.40, 4096}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      const Case& c = info.param;
+      return std::string(c.alpha0 > 0 ? (c.drift ? "alpha1_drift" : "alpha1_frozen") : "alpha0") +
+             "_kzinf" + std::to_string(int(std::lround(100 * c.k_zinf))) + "_N" +
+             std::to_string(c.particles);
+    });
 
 // Beyond the marginal k z_inf = 1 (Ledoux; the frozen field's too) the mode oscillates
 // without growing: its amplitude stays below twice the initial one over t~ = 1 (about 6
