@@ -33,10 +33,15 @@ struct Ions2d {
   std::vector<double> covering;            // neutrals whose own kernel (2 h_n) reaches the ion
   std::vector<long> id;
   size_t size() const { return x.size(); }
-  void resize(size_t n) {
+  // f(v) for every per-ion real array (id aside)
+  template <class F>
+  void for_each_real(F&& f) {
     for (auto* v : {&x, &z, &flux, &B, &h, &omega, &rho_n, &rho_i, &vnx, &vnz, &fx, &fz, &vdx,
                     &vdz, &shepard, &covering})
-      v->assign(n, 0.0);
+      f(*v);
+  }
+  void resize(size_t n) {
+    for_each_real([n](std::vector<double>& v) { v.assign(n, 0.0); });
     id.assign(n, 0);
   }
 };

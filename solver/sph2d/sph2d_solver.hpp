@@ -63,8 +63,6 @@ class Sph2dSolver final : public Solver {
   double momentum_x() const;
   double momentum_z() const;
   double max_speed() const;  // neutrals, layer units
-  double surface_pressure() const { return p_surface_; }
-  double surface_magnetic_pressure() const { return pb_surface_; }
 
  private:
   // set-up (sph2d_setup.cpp)
@@ -77,6 +75,8 @@ class Sph2dSolver final : public Solver {
   void neutral_density();
   void ion_field();
   void ion_neutral_sums();
+  template <class F>
+  void for_each_neutral_of_ion(size_t a, F&& f) const;
   void magnetic_force_and_drift();
   void neutral_forces();
   void gravity();

@@ -25,14 +25,17 @@ struct HSolution {
 HSolution solve_h(const CellGrid& grid, const double* q, double xa, double za, double qa,
                   double h, double eta) {
   double rho = 0.0, drho = 0.0;
-  for (int it = 0; it < kMaxHIterations; ++it) {
+  auto sums = [&](double hh) {  // rho and d rho / dh at hh
     rho = 0.0;
     drho = 0.0;
-    grid.for_each_near(xa, za, h, false, [&](size_t b, double, double, double r2) {
-      const KernelTerms k = kernel2d_terms(std::sqrt(r2), h);
+    grid.for_each_near(xa, za, hh, false, [&](size_t b, double, double, double r2) {
+      const KernelTerms k = kernel2d_terms(std::sqrt(r2), hh);
       rho += q[b] * k.w;
       drho += q[b] * k.dwdh;
     });
+  };
+  for (int it = 0; it < kMaxHIterations; ++it) {
+    sums(h);
     const double target = qa * eta * eta / (h * h);
     const double f = rho - target, df = drho + 2.0 * target / h;
     double h_new = df != 0.0 ? h - f / df : 1.2 * h;
@@ -41,14 +44,7 @@ HSolution solve_h(const CellGrid& grid, const double* q, double xa, double za, d
     h = h_new;
     if (done) break;
   }
-  // the sums at the final h
-  rho = 0.0;
-  drho = 0.0;
-  grid.for_each_near(xa, za, h, false, [&](size_t b, double, double, double r2) {
-    const KernelTerms k = kernel2d_terms(std::sqrt(r2), h);
-    rho += q[b] * k.w;
-    drho += q[b] * k.dwdh;
-  });
+  sums(h);  // at the final h
   return {rho, h, 1.0 + h / (2.0 * rho) * drho};
 }
 
@@ -99,6 +95,16 @@ void Sph2dSolver::ion_field() {
   }
 }
 
+// f(b, W(r_ab, h_a)) for every neutral b within the ion a's kernel.
+template <class F>
+void Sph2dSolver::for_each_neutral_of_ion(size_t a, F&& f) const {
+  const double h = i_.h[a];
+  grid_n_.for_each_near(i_.x[a], i_.z[a], h, false, [&](size_t b, double, double, double r2) {
+    const double w = kernel2d(std::sqrt(r2), h);
+    if (w > 0.0) f(b, w);
+  });
+}
+
 // At each ion, with the ion's h: the neutral density sum (eq. 2 needs it), the neutral
 // volumes' kernel sum S (Shepard), the neutral velocity (eq. 26) and the neighbour list that
 // hands the ion's force to the neutrals (two passes: counts, then the list); and how many
@@ -111,10 +117,7 @@ void Sph2dSolver::ion_neutral_sums() {
   for (long a = 0; a < n; ++a) {
     double rho = 0, s = 0, vx = 0, vz = 0;
     size_t count = 0;
-    const double h = i_.h[a];
-    grid_n_.for_each_near(i_.x[a], i_.z[a], h, false, [&](size_t b, double, double, double r2) {
-      const double w = kernel2d(std::sqrt(r2), h);
-      if (w <= 0.0) return;
+    for_each_neutral_of_ion(size_t(a), [&](size_t b, double w) {
       const double vol = n_.m[b] / n_.rho[b];
       rho += n_.m[b] * w;
       s += vol * w;
@@ -141,10 +144,7 @@ void Sph2dSolver::ion_neutral_sums() {
   ADL_PARALLEL_FOR
   for (long a = 0; a < n; ++a) {
     size_t k = nb_start_[size_t(a)];
-    const double h = i_.h[a];
-    grid_n_.for_each_near(i_.x[a], i_.z[a], h, false, [&](size_t b, double, double, double r2) {
-      const double w = kernel2d(std::sqrt(r2), h);
-      if (w <= 0.0) return;
+    for_each_neutral_of_ion(size_t(a), [&](size_t b, double w) {
       nb_index_[k] = b;
       nb_weight_[k] = n_.m[b] / n_.rho[b] * w;
       ++k;

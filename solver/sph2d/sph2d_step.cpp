@@ -51,11 +51,8 @@ void Sph2dSolver::remove_bared_ions() {
       ++ions_escaped_;
       continue;
     }
-    if (keep != a)
-      for (auto* v : {&i_.x, &i_.z, &i_.flux, &i_.B, &i_.h, &i_.omega, &i_.rho_n, &i_.rho_i,
-                      &i_.vnx, &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard, &i_.covering})
-        (*v)[keep] = (*v)[a];
     if (keep != a) {
+      i_.for_each_real([&](std::vector<double>& v) { v[keep] = v[a]; });
       i_.id[keep] = i_.id[a];
       // the neighbour list moves with its ion
       nb_start_[keep] = nb_start_[a];
@@ -64,9 +61,7 @@ void Sph2dSolver::remove_bared_ions() {
     ++keep;
   }
   if (keep == i_.size()) return;
-  for (auto* v : {&i_.x, &i_.z, &i_.flux, &i_.B, &i_.h, &i_.omega, &i_.rho_n, &i_.rho_i, &i_.vnx,
-                  &i_.vnz, &i_.fx, &i_.fz, &i_.vdx, &i_.vdz, &i_.shepard, &i_.covering})
-    v->resize(keep);
+  i_.for_each_real([keep](std::vector<double>& v) { v.resize(keep); });
   i_.id.resize(keep);
 }
 
