@@ -52,3 +52,23 @@ target_compile_definitions(fuzz_snapshot PRIVATE ADL_VERSION="fuzz")
 target_compile_options(fuzz_snapshot PRIVATE -O1 -g ${flags})
 target_link_options(fuzz_snapshot PRIVATE ${flags})
 target_link_libraries(fuzz_snapshot PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 Threads::Threads)
+
+# The command line and the parameter parser (issue 20): every command's CLI11 options parsed
+# as adlayer parses them (app/commands, app/sweep, window: linked for their options only, no
+# runner is run), the shared run options, Params::assign, parse_time and the number parsers.
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
+find_package(CLI11 CONFIG REQUIRED)
+file(GLOB commands CONFIGURE_DEPENDS ${ADL_ROOT}/app/commands/*.cpp ${ADL_ROOT}/app/sweep/*.cpp
+     ${ADL_ROOT}/window/*.cpp)
+add_executable(fuzz_cli fuzz_cli.cpp $<TARGET_OBJECTS:fuzz_core> ${session} ${commands}
+               ${ADL_ROOT}/app/cli.cpp)
+target_include_directories(fuzz_cli PRIVATE ${ADL_ROOT} ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(fuzz_cli PRIVATE ADL_VERSION="fuzz" GL_GLEXT_PROTOTYPES
+                           ADL_GIT_COMMIT="fuzz" ADL_BUILD_TYPE="fuzz" ADL_MESA_VERSION="fuzz")
+target_compile_options(fuzz_cli PRIVATE -O1 -g ${flags})
+target_link_options(fuzz_cli PRIVATE ${flags})
+target_link_libraries(fuzz_cli PRIVATE hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 PkgConfig::LUA
+                      PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::STB PkgConfig::SDL2
+                      CLI11::CLI11 Threads::Threads)
+target_link_libraries(fuzz_cli PRIVATE PkgConfig::READLINE)  # link only (toolchain.md)

@@ -29,6 +29,12 @@ struct CommandRegistration {
   explicit CommandRegistration(Command c) { command_registry().push_back(std::move(c)); }
 };
 
+// The help's usage line and footer, extras allowed (refused after parsing), for `c`'s app.
+void configure_app(const Command& c, CLI::App& app);
+// Adds `c`'s options to `app` (configure_app first), parses args (without the program and
+// command names) and refuses what is left over: the runner, not yet run. Throws CLI11's
+// parse errors and UsageError (the fuzz target fuzz/fuzz_cli.cpp parses without running).
+Runner parse_command(const Command& c, CLI::App& app, const std::vector<std::string>& args);
 // Parses args (without the program and command names) for `c` with CLI11 and runs it: the
 // exit status (0; 1 a failed run or output; 2 a usage error, with the message on stderr).
 int dispatch(const Command& c, const std::vector<std::string>& args, const std::string& command_line);

@@ -38,17 +38,26 @@ int usage_error(const Command& c, const std::string& message) {
 }
 }  // namespace
 
-int dispatch(const Command& c, const std::vector<std::string>& args, const std::string& command_line) {
-  CLI::App app(c.summary, "adlayer " + c.name);
+void configure_app(const Command& c, CLI::App& app) {
   app.formatter(std::make_shared<Formatter>(usage_line(c)));
   app.footer(c.examples.empty() ? "" : "Examples:\n" + c.examples);
   app.allow_extras();
   app.get_formatter()->column_width(34);
+}
+
+Runner parse_command(const Command& c, CLI::App& app, const std::vector<std::string>& args) {
+  const Runner run = c.define(app);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+  app.parse(reversed);
+  refuse_extras(app);
+  return run;
+}
+
+int dispatch(const Command& c, const std::vector<std::string>& args, const std::string& command_line) {
+  CLI::App app(c.summary, "adlayer " + c.name);
+  configure_app(c, app);
   try {
-    const Runner run = c.define(app);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
-    app.parse(reversed);
-    refuse_extras(app);
+    const Runner run = parse_command(c, app, args);
     return run(command_line);
   } catch (const CLI::CallForHelp&) {
     std::printf("%s", app.help().c_str());
