@@ -61,6 +61,13 @@ if(ADL_CLANGXX AND ADL_CLANG)
             ${CMAKE_SOURCE_DIR}/fuzz/corpus_snapshot)
   set_tests_properties(FuzzSnapshot.Smoke PROPERTIES TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
+  # the command line and the parameter parser (fuzz/fuzz_cli.cpp): the seeds of
+  # fuzz/corpus_cli (every command, bad numbers, times, sizes, lists); the campaign by hand
+  add_test(NAME FuzzCli.Smoke
+    COMMAND ${CMAKE_BINARY_DIR}/fuzz/fuzz_cli -runs=0 -timeout=10 -rss_limit_mb=4096
+            ${CMAKE_SOURCE_DIR}/fuzz/corpus_cli)
+  set_tests_properties(FuzzCli.Smoke PROPERTIES TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1")
 else()
   message(STATUS "clang++ not found: the libFuzzer smoke test of the console is left out")
 endif()
