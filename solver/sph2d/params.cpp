@@ -11,6 +11,7 @@ std::vector<ParamSpec> sph2d_param_specs() {
   using sph2d::Parity;
   using sph2d::Perturbation;
   using sph2d::ModeShape;
+  using sph2d::DriftStep;
   return {
       {"sph2d_particles", "1", K::Integer, 16384, 512, 4000000,
        "particles of the 2D layer, ions and neutrals together (half each)", "sph2d"},
@@ -61,6 +62,12 @@ std::vector<ParamSpec> sph2d_param_specs() {
       {"sph2d_relax", "t_dyn", K::Real, 3.0, 0.0, 100.0,
        "damped relaxation of the x-uniform layer before t = 0 (frozen flux, in dynamical "
        "times)", "sph2d"},
+      choice_spec<DriftStep>(
+          "sph2d_drift_step", DriftStep::Implicit,
+          {{DriftStep::Explicit, "explicit"}, {DriftStep::Implicit, "implicit"}},
+          "the ions' drift step: explicit (limited by the drift's diffusion, dt < h^2 / 2D) "
+          "or implicit (linearised backward Euler, conjugate gradients; docs/layer2d.md)",
+          "sph2d"),
       {"sph2d_max_steps", "1", K::Integer, 10000000, 1, 1000000000,
        "largest number of steps of one 2D run (a run predicted to need more is refused)",
        "sph2d"},

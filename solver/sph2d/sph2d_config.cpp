@@ -33,6 +33,7 @@ Sph2dConfig Sph2dConfig::from(const Params& p) {
   c.av_beta = p.real("sph2d_av_beta");
   c.relax_time = p.real("sph2d_relax");
   c.drift = p.boolean("sph_drift");
+  c.drift_step = p.choice_as<DriftStep>("sph2d_drift_step");
   c.gravity = p.boolean("sph_gravity");
   c.threads = int(p.integer("sph_threads"));
   c.max_steps = p.integer("sph2d_max_steps");

@@ -18,6 +18,7 @@ namespace adl::sph2d {
 enum class Perturbation { None, Mode, Noise };
 enum class Parity { Even, Odd };
 enum class ModeShape { Eigen, Uniform };
+enum class DriftStep { Explicit, Implicit };
 
 struct Sph2dConfig {
   long particles = 16384;  // ions + neutrals
@@ -38,6 +39,7 @@ struct Sph2dConfig {
   double av_alpha = 1.0, av_beta = 2.0;
   double relax_time = 3.0;  // t_dyn
   bool drift = true, gravity = true;
+  DriftStep drift_step = DriftStep::Implicit;
   int threads = 1;
   long max_steps = 10000000;
   TildeUnits tilde{};

@@ -9,6 +9,7 @@
 #include "solver/core/params.hpp"
 #include "solver/linear/linear_layer.hpp"
 #include "solver/physics/layer.hpp"
+#include "solver/sph2d/implicit_drift2d.hpp"
 #include "solver/sph2d/slab_gravity.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
 
@@ -80,6 +81,8 @@ Sph2dSolver::Sph2dSolver(const Sph2dConfig& config) : cfg_(config) {
   g.four_pi_G = 2.0;
   g.threads = cfg_.threads;
   gravity_ = std::make_unique<SlabGravity>(g);
+  if (cfg_.drift && cfg_.drift_step == DriftStep::Implicit)
+    implicit_ = std::make_unique<ImplicitDrift2d>();
   relax();
   perturb();
 }

@@ -48,6 +48,7 @@ SolverState Sph2dSolver::snapshot() const {
                 {"ions_escaped", double(ions_escaped_)},
                 {"p_surface", p_surface_},
                 {"pb_surface", pb_surface_},
+                {"grid_cell", grid_cell_},
                 {"particles", double(cfg_.particles)},
                 {"alpha0", cfg_.alpha0}};
   return st;
@@ -84,6 +85,7 @@ void Sph2dSolver::restore(const SolverState& st) {
   const long ions_escaped = st.integer("ions_escaped", 0, kMaxRestoredCount);
   const double p_surface = st.real("p_surface", 0.0, kMaxRestoredReal);
   const double pb_surface = st.real("pb_surface", 0.0, kMaxRestoredReal);
+  const double grid_cell = st.real("grid_cell", cfg_.lx / 4096.0, cfg_.lx);
   i.id.assign(ids.begin(), ids.end());
   n_ = std::move(n);
   i_ = std::move(i);
@@ -99,6 +101,7 @@ void Sph2dSolver::restore(const SolverState& st) {
   ions_escaped_ = ions_escaped;
   p_surface_ = p_surface;
   pb_surface_ = pb_surface;
+  rebuild_grids(grid_cell);
 }
 
 }  // namespace adl::sph2d

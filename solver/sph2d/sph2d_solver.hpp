@@ -27,6 +27,7 @@
 namespace adl::sph2d {
 
 class SlabGravity;
+class ImplicitDrift2d;
 
 class Sph2dSolver final : public Solver {
  public:
@@ -55,6 +56,7 @@ class Sph2dSolver final : public Solver {
   const Ions2d& ions() const { return i_; }
   const Sph2dConfig& config() const { return cfg_; }
   long steps() const { return steps_; }
+  long drift_iterations() const { return drift_iterations_; }  // CG iterations, all steps
   double time_dyn() const { return t_; }
   double neutral_mass() const;
   double flux_carried() const;
@@ -72,6 +74,7 @@ class Sph2dSolver final : public Solver {
   // one evaluation (sph2d_state.cpp, sph2d_forces.cpp)
   void compute_state();
   void build_grids();
+  void rebuild_grids(double cell);
   void neutral_density();
   void ion_field();
   void ion_neutral_sums();
@@ -84,13 +87,17 @@ class Sph2dSolver final : public Solver {
   // the step (sph2d_step.cpp)
   double allowed_step(std::string* limiter) const;
   void remove_bared_ions();
+  void move_ions(double dt);
   void check_finite() const;
 
   Sph2dConfig cfg_;
   Neutrals2d n_;
   Ions2d i_;
   CellGrid grid_n_, grid_i_;
+  double grid_cell_ = 1.0;  // the cell lists' cell size (build_grids)
   std::unique_ptr<SlabGravity> gravity_;
+  std::unique_ptr<ImplicitDrift2d> implicit_;  // null: the explicit drift step
+  std::vector<double> drift_k_, step_dx_, step_dz_;  // the implicit step's work arrays
   // each ion's neutral neighbours and their weights (m/rho) W(r, h_ion): CSR
   std::vector<size_t> nb_start_, nb_index_;
   std::vector<double> nb_weight_;
@@ -103,6 +110,7 @@ class Sph2dSolver final : public Solver {
   double pb_surface_ = 0.0;  // and its magnetic pressure B^2 (held: the 1D envelope field)
   double flux_initial_ = 0.0, flux_escaped_ = 0.0;
   long ions_escaped_ = 0;
+  long drift_iterations_ = 0;
   double damping_ = 0.0;  // relaxation: velocity damping rate (1/t_dyn), 0 in the run
 };
 

@@ -63,9 +63,16 @@ void Sph2dSolver::build_grids() {
   wrap_x(i_.x, cfg_.lx);
   double h_min = cfg_.lx;
   for (double h : n_.h) h_min = std::min(h_min, h);
-  const double cell = std::max(2.0 * h_min, cfg_.lx / 4096.0);
-  grid_n_.build(n_.x.data(), n_.z.data(), n_.h.data(), n_.size(), cfg_.lx, cell);
-  if (i_.size()) grid_i_.build(i_.x.data(), i_.z.data(), i_.h.data(), i_.size(), cfg_.lx, cell);
+  rebuild_grids(std::max(2.0 * h_min, cfg_.lx / 4096.0));
+}
+
+// The cell lists of both species with cells of `cell` (a restored state's own, so its
+// neighbour visits, and sums, are in the original order).
+void Sph2dSolver::rebuild_grids(double cell) {
+  grid_cell_ = cell;
+  grid_n_.build(n_.x.data(), n_.z.data(), n_.h.data(), n_.size(), cfg_.lx, grid_cell_);
+  if (i_.size())
+    grid_i_.build(i_.x.data(), i_.z.data(), i_.h.data(), i_.size(), cfg_.lx, grid_cell_);
 }
 
 void Sph2dSolver::neutral_density() {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/sph2d/implicit_drift2d.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::sph2d {
@@ -32,7 +33,7 @@ double Sph2dSolver::allowed_step(std::string* limiter) const {
     take(c * i_.h[a] / fast, "magnetosonic");
     const double vd = std::hypot(i_.vdx[a], i_.vdz[a]);
     if (vd > 0) take(c * i_.h[a] / vd, "drift speed");
-    if (cfg_.drift) {
+    if (cfg_.drift && !implicit_) {  // implicit: not a limit
       const double D = cfg_.tau * i_.B[a] * i_.B[a] / (i_.rho_n[a] * i_.rho_i[a]);
       if (D > 0) take(c * i_.h[a] * i_.h[a] / (2.0 * D), "drift diffusion");
     }
@@ -63,6 +64,41 @@ void Sph2dSolver::remove_bared_ions() {
   if (keep == i_.size()) return;
   i_.for_each_real([keep](std::vector<double>& v) { v.resize(keep); });
   i_.id.resize(keep);
+  if (implicit_ && keep)  // the implicit step searches the ions' cell list
+    grid_i_.build(i_.x.data(), i_.z.data(), i_.h.data(), keep, cfg_.lx, grid_cell_);
+}
+
+// eq. (26): the ions move with the half-step neutral velocity at each ion (its neighbour
+// weights) plus v_d; explicitly, or with the drift's stiff part implicit
+// (implicit_drift2d.hpp).
+void Sph2dSolver::move_ions(double dt) {
+  const size_t n = i_.size();
+  step_dx_.resize(n);
+  step_dz_.resize(n);
+  for (size_t a = 0; a < n; ++a) {
+    double vx = 0, vz = 0;
+    for (size_t k = nb_start_[a]; k < nb_start_[a] + nb_count_[a]; ++k) {
+      vx += nb_weight_[k] * n_.vx[nb_index_[k]];
+      vz += nb_weight_[k] * n_.vz[nb_index_[k]];
+    }
+    const double s = i_.shepard[a];
+    step_dx_[a] = dt * (vx / s + i_.vdx[a]);
+    step_dz_[a] = dt * (vz / s + i_.vdz[a]);
+  }
+  if (implicit_ && cfg_.drift) {  // (the relaxation holds the flux frozen)
+    drift_k_.resize(n);
+    for (size_t a = 0; a < n; ++a) {
+      const double denom = 2.0 * i_.rho_n[a] * i_.rho_i[a];
+      drift_k_[a] = denom > 0.0 ? cfg_.tau * i_.B[a] / (i_.flux[a] * denom) : 0.0;
+    }
+    drift_iterations_ +=
+        implicit_->solve(i_, grid_i_, drift_k_, pb_surface_, dt, cfg_.threads, step_dx_,
+                         step_dz_).iterations;
+  }
+  for (size_t a = 0; a < n; ++a) {
+    i_.x[a] += step_dx_[a];
+    i_.z[a] += step_dz_[a];
+  }
 }
 
 double Sph2dSolver::step(double dt_max) {
@@ -74,17 +110,7 @@ double Sph2dSolver::step(double dt_max) {
     n_.vx[a] += half * n_.ax[a];
     n_.vz[a] += half * n_.az[a];
   }
-  // eq. (26): the half-step neutral velocity at each ion (its neighbour weights) plus v_d
-  for (size_t a = 0; a < i_.size(); ++a) {
-    double vx = 0, vz = 0;
-    for (size_t k = nb_start_[a]; k < nb_start_[a] + nb_count_[a]; ++k) {
-      vx += nb_weight_[k] * n_.vx[nb_index_[k]];
-      vz += nb_weight_[k] * n_.vz[nb_index_[k]];
-    }
-    const double s = i_.shepard[a];
-    i_.x[a] += dt * (vx / s + i_.vdx[a]);
-    i_.z[a] += dt * (vz / s + i_.vdz[a]);
-  }
+  move_ions(dt);
   for (size_t a = 0; a < n_.size(); ++a) {
     n_.x[a] += dt * n_.vx[a];
     n_.z[a] += dt * n_.vz[a];
