@@ -69,6 +69,7 @@ int run_stability(const StabilityArgs& args, const std::string& command_line) {
   text += "| run | alpha0 | eps' | C | N | outcome | steps | wall | mass drift | carried flux "
           "drift | flux integral change | bared |\n";
   text += "|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+  const int total = int(ns.size() * alpha0.size() * eps_factor.size() * c_factor.size());
   int run = 0, finished = 0, stopped = 0, refused = 0, cost = 0, out_of_bounds = 0;
   for (long n : ns)
     for (double a0 : alpha0)
@@ -125,6 +126,10 @@ int run_stability(const StabilityArgs& args, const std::string& command_line) {
                         built ? format_seconds(r.wall()).c_str() : "-", format_g(mass, 2).c_str(),
                         format_g(carried, 2).c_str(), format_g(integral, 3).c_str(), bared.c_str());
           text += line;
+          // the table so far, rewritten after every run (a long matrix stopped midway keeps it)
+          if (!markdown.empty())
+            write_text(markdown, text + "\n(partial: " + std::to_string(run) + " of " +
+                                     std::to_string(total) + " runs)\n");
           std::printf("stability: run %d: alpha0 = %g, eps' x %g, C x %g, N = %ld: %s (%ld steps, %s)\n",
                       run, a0, fe, fc, n, outcome.c_str(), r.steps, format_seconds(r.wall()).c_str());
           std::fflush(stdout);
