@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/pictures/frame_schedule.hpp"
 #include "render/frame.hpp"
 
 namespace adl::app {
@@ -56,22 +57,35 @@ std::string check_number(const std::string& text, double lo, double hi, bool who
   return "";
 }
 
-void check_render_options(const RenderOptions& r) {
+void check_render_options(RenderOptions& r, const TildeUnits& u) {
   if (!r.movie_path.empty() && std::filesystem::path(r.movie_path).extension() != ".mp4")
     throw UsageError("--movie: '" + r.movie_path + "' must end in .mp4");
+  const int spacings = !r.frame_dt_spec.empty() + (r.frame_count > 0) + (r.frame_every > 0);
+  if (spacings > 1)
+    throw UsageError("--frame-dt, --frame-count and --frame-every: give at most one of them");
+  if (!r.frame_dt_spec.empty()) {
+    r.frame_dt = parse_time(r.frame_dt_spec, u, "--frame-dt");
+    if (!(r.frame_dt > 0)) throw UsageError("--frame-dt: '" + r.frame_dt_spec + "' is not allowed; "
+                                            "allowed are times > 0 in t~ or with a 'yr' suffix");
+  }
 }
 
 void add_picture_options(CLI::App& app, RenderOptions& r) {
   const char* g = "Pictures (docs/rendering.md)";
-  app.add_option("--frames", r.frames_dir, "write a PNG frame per output time (or every K steps "
-                 "with --frame-every) into DIR")->type_name("DIR")->group(g);
+  app.add_option("--frames", r.frames_dir, "write the frames, evenly spaced in t~ (see --frame-dt), "
+                 "as PNGs into DIR")->type_name("DIR")->group(g);
   app.add_option("--png", r.png_path, "write the last frame as a PNG")->type_name("FILE")->group(g);
   app.add_option("--movie", r.movie_path, "write an H.264 movie of the frames through ffmpeg")
       ->type_name("FILE.mp4")->group(g);
   app.add_option("--fps", r.fps, "movie frames per second")->check(whole_in(1, 240))
       ->capture_default_str()->group(g);
-  app.add_option("--frame-every", r.frame_every, "a frame every K steps instead of per output time "
-                 "(sph only)")->type_name("K")->check(whole_in(1, 1000000000))->group(g);
+  app.add_option("--frame-dt", r.frame_dt_spec, "a frame every DT of t~ (or years with a 'yr' "
+                 "suffix) from the start to the last output time")->type_name("DT")->group(g);
+  app.add_option("--frame-count", r.frame_count, "N frames evenly spaced from the start to the "
+                 "last output time (default: 5 s of movie at --fps)")->type_name("N")
+      ->check(whole_in(1, 100000))->group(g);
+  app.add_option("--frame-every", r.frame_every, "a frame every K steps instead (sph only; not "
+                 "evenly spaced in t~)")->type_name("K")->check(whole_in(1, 1000000000))->group(g);
 }
 
 void add_frame_options(CLI::App& app, RenderOptions& r) {
@@ -188,7 +202,13 @@ void finish_run_options(RunOptions& o) {
     if (!s.empty()) specs.push_back(s);
   o.time_specs = specs;
   o.times();  // validates the time specs now, with the final parameters
-  check_render_options(o.render);
+  check_render_options(o.render, o.params.tilde_units());
+  const std::vector<double> t = o.times();
+  if (o.render.frame_dt > 0 && !t.empty() &&
+      FrameSchedule::count_for(o.render.frame_dt, 0.0, t.back()) > FrameSchedule::kMaxFrames)
+    throw UsageError("--frame-dt: '" + o.render.frame_dt_spec + "' makes more than " +
+                     std::to_string(FrameSchedule::kMaxFrames) + " frames up to t~ = " +
+                     format_number(t.back()) + "; give a larger interval or --frame-count N");
 }
 
 void prepare_out_dir(const std::string& dir) {

@@ -3,8 +3,8 @@
 //   --set NAME=VALUE (repeatable; validated by the parameter table, Params::assign)
 //   --times T1,T2,... (t~; a "yr" suffix means years, e.g. 5.65e4yr)   --out DIR   --quiet
 // and the picture options of every run command (drawn by render/, see docs/rendering.md):
-//   --frames DIR (a PNG per output time, or every K steps with --frame-every K)
-//   --png FILE (the last frame)   --movie FILE.mp4 (through ffmpeg)   --fps N
+//   --frames DIR (PNGs)   --movie FILE.mp4 (through ffmpeg)   --fps N   --png FILE (the end)
+//   frames evenly spaced in t~: --frame-dt DT | --frame-count N (or --frame-every K steps)
 //   --layout NAME   --size WxH (default 1280x720)   --units tilde|physical
 // Bad input throws UsageError (exit 2) or a CLI11 parse error (exit 2) naming the option and
 // what is allowed.
@@ -36,8 +36,8 @@ struct RunOptions {
 };
 
 // Which option groups a command takes.
-// kPictures: --frames --png --movie --fps --frame-every and the kFrame ones (--layout --size
-// --units); kProgress: --quiet --warn-wall.
+// kPictures: --frames --png --movie --fps --frame-dt --frame-count --frame-every and the
+// kFrame ones (--layout --size --units); kProgress: --quiet --warn-wall.
 enum RunOptionParts : unsigned { kParams = 1, kTimes = 2, kOut = 4, kPictures = 8, kProgress = 16,
                                  kFrame = 32,
                                  kRunParts = kParams | kTimes | kOut | kPictures | kProgress };

@@ -1,16 +1,10 @@
 #include "render/output.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -19,8 +13,6 @@
 #include <stb_image_write.h>
 
 #include "solver/io/atomic_file.hpp"
-
-extern char** environ;
 
 namespace adl::render {
 
@@ -133,101 +125,6 @@ std::string find_executable(const std::string& name) {
     if (executable(candidate)) return candidate;
   }
   return "";
-}
-
-MovieWriter::MovieWriter(const std::string& path, int width, int height,
-                         const MovieOptions& options)
-    : path_(path), width_(width), height_(height) {
-  const std::string ffmpeg = find_executable(options.ffmpeg);
-  if (ffmpeg.empty())
-    throw OutputError("cannot write movie '" + path + "': '" + options.ffmpeg +
-                      "' was not found on PATH; install it (Debian: apt-get install ffmpeg) "
-                      "or write PNG frames with --frames DIR instead");
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  const std::string fps = std::to_string(std::max(1, options.fps));
-  std::vector<std::string> args = {ffmpeg, "-nostdin", "-y", "-loglevel", "error",
-                                   "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size,
-                                   "-r", fps, "-i", "-", "-c:v", "libx264", "-pix_fmt", "yuv420p"};
-  if (width % 2 || height % 2) {  // yuv420p needs even sizes
-    args.push_back("-vf");
-    args.push_back("pad=ceil(iw/2)*2:ceil(ih/2)*2");
-  }
-  file_ = std::make_unique<io::AtomicFile>(path, true);  // ffmpeg picks the format by name
-  args.push_back(file_->temp_path());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  int fds[2];
-  if (pipe(fds) != 0) throw OutputError("cannot open a pipe to ffmpeg: " + std::string(std::strerror(errno)));
-  fcntl(fds[1], F_SETFD, FD_CLOEXEC);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[0]);
-  if (rc != 0) {
-    close(fds[1]);
-    throw OutputError("cannot start '" + ffmpeg + "': " + std::strerror(rc));
-  }
-  pid_ = pid;
-  pipe_fd_ = fds[1];
-}
-
-MovieWriter::~MovieWriter() {
-  try {
-    finish();
-  } catch (const OutputError&) {
-  }
-}
-
-void MovieWriter::add(const Image& image) {
-  if (pipe_fd_ < 0) throw OutputError("movie '" + path_ + "' is already finished");
-  if (image.width != width_ || image.height != height_)
-    throw OutputError("movie '" + path_ + "': frame size differs from the movie's");
-  // A dead ffmpeg must give an error here, not SIGPIPE.
-  struct sigaction ignore {}, previous {};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGPIPE, &ignore, &previous);
-  const uint8_t* p = image.rgba.data();
-  size_t left = image.rgba.size();
-  int error = 0;
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_fd_, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = errno;
-      break;
-    }
-    p += n;
-    left -= size_t(n);
-  }
-  sigaction(SIGPIPE, &previous, nullptr);
-  if (left > 0)
-    throw OutputError("movie '" + path_ + "': ffmpeg stopped reading frames (" +
-                      std::strerror(error) + ")");
-  ++frames_;
-}
-
-void MovieWriter::finish() {
-  if (pipe_fd_ < 0) return;
-  close(pipe_fd_);
-  pipe_fd_ = -1;
-  int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  pid_ = -1;
-  auto file = std::move(file_);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw OutputError("ffmpeg failed to write movie '" + path_ + "'");  // ~AtomicFile removes it
-  try {
-    file->commit();
-  } catch (const std::runtime_error& e) {
-    throw OutputError(std::string("movie: ") + e.what());
-  }
 }
 
 }  // namespace adl::render

@@ -1,28 +1,20 @@
 #pragma once
-// Frames to files: PNG (stb_image_write), numbered PNG sequences, and movies through
-// an ffmpeg pipe (raw RGBA frames on its standard input, H.264 out).
+// Frames to files: PNG (stb_image_write), numbered PNG sequences, and movies
+// (render/movie.hpp: an encoder thread feeding ffmpeg).
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "render/context.hpp"
-
-namespace adl::io {
-class AtomicFile;
-}
+#include "render/movie.hpp"
+#include "render/output_error.hpp"
 
 namespace adl::render {
-
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Writes an RGBA image as PNG, atomically (io::write_file_atomically: a failure leaves the
 // previous file and no temporary); throws OutputError naming the file when it cannot.
@@ -61,40 +53,6 @@ class PngSequence {
   bool stopping_ = false;
   std::string error_;
   std::vector<std::thread> workers_;
-};
-
-// The full path of an executable found on PATH (or name itself when it contains a
-// '/' and is executable); empty when there is none.
-std::string find_executable(const std::string& name);
-
-struct MovieOptions {
-  int fps = 10;
-  std::string ffmpeg = "ffmpeg";  // program name or path
-};
-
-// A movie written by ffmpeg (libx264, yuv420p) to a temporary <stem>.tmp-<pid><ext> beside
-// the path, renamed when ffmpeg exits 0 (else removed). The constructor throws OutputError
-// with a message that says how to get ffmpeg when it is not installed.
-class MovieWriter {
- public:
-  MovieWriter(const std::string& path, int width, int height, const MovieOptions& options = {});
-  ~MovieWriter();  // finishes the movie if finish() was not called (errors are dropped)
-  MovieWriter(const MovieWriter&) = delete;
-  MovieWriter& operator=(const MovieWriter&) = delete;
-
-  void add(const Image& image);  // throws OutputError on a size mismatch or a broken pipe
-  // Closes the pipe and waits for ffmpeg; throws OutputError when it failed.
-  void finish();
-  int frames() const { return frames_; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  int width_, height_;
-  int pipe_fd_ = -1;
-  int pid_ = -1;
-  int frames_ = 0;
-  std::unique_ptr<io::AtomicFile> file_;  // the temporary ffmpeg writes
 };
 
 }  // namespace adl::render

@@ -89,27 +89,28 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
               o.params.choice("sph_drift_formula").c_str(), o.params.choice("sph_timestep").c_str(),
               o.params.choice("sph_integrator").c_str(), solver.relax_steps());
   solver.check_reachable(o.times().back());  // beyond sph_max_steps: refused before a step
-  // Frames: per output time, or every --frame-every steps (from the per-step hook), with the
-  // quasi-static fd solution at the same time as the reference line.
-  app::PictureOutput pictures(o.render, "sph");
+  // Frames: evenly spaced in t~ (the solver lands on each frame time), or every
+  // --frame-every steps (from the per-step hook), with the quasi-static fd solution at the
+  // same time as the reference line.
+  app::PictureOutput pictures(o.render, "sph", solver.time(), o.times().back());
   const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
   const Profile initial = solver.profile();
   const Diagnostics first = solver.diagnostics();
   app::ParticleTrails trails;
   std::vector<std::string> log;
-  auto draw = [&] {
+  auto frame = [&] {
     reference->advance_to(solver.time());
-    pictures.add(app::sph_frame(solver, o.params, u, o.render.physical_units,
-                                {{"fd (quasi-static)", reference->profile()}}, initial, first, log,
-                                &trails));
+    return app::sph_frame(solver, o.params, u, o.render.physical_units,
+                          {{"fd (quasi-static)", reference->profile()}}, initial, first, log, &trails);
   };
+  auto advance = [&](double t) { solver.advance_to(t); };
   long steps_seen = 0;
   app::ProgressBar bar(o.quiet, o.warn_wall);  // on stderr, on a terminal
   bar.start(solver.time(), o.times().back(), "sph");
   const bool step_frames = pictures.wanted() && o.render.frame_every > 0;
   solver.set_progress_hook([&](double now) {
     bar.update(now);
-    if (step_frames && ++steps_seen % o.render.frame_every == 0) draw();
+    if (step_frames && ++steps_seen % o.render.frame_every == 0) pictures.add(frame(), now);
   });
   std::vector<Row> rows;
   const std::string splash_dir = o.out_dir + "/splash";  // docs/splash.md
@@ -121,7 +122,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   h5.attribute("/provenance", "kind", std::string("particles"));
   h5.group("/particles");
   for (double t : o.times()) {
-    solver.advance_to(t);
+    pictures.advance_to(t, advance, frame);  // through the frame times before t
     bar.finish();
     const Diagnostics d = solver.diagnostics();
     const double t_yr = t * u.time / si::yr;
@@ -150,7 +151,6 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
     std::snprintf(line, sizeof line, "t~ = %g: %ld steps, B_c~ = %.5f, bared %g", t, d.steps,
                   d.get("B_c"), d.get("bared_events"));
     log.push_back(line);
-    if (pictures.wanted() && o.render.frame_every == 0) draw();
   }
   write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
   write_summary_h5(h5, rows, u, o.params.real("sound_speed"));
@@ -160,7 +160,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   std::printf("sph: wrote the particles at %zu output times, sph_summary.csv, sph.h5, sph.xmf "
               "and splash/sph_*.csv to %s\n", rows.size(), o.out_dir.c_str());
   solver.set_progress_hook(nullptr);
-  pictures.finish();
+  pictures.finish(frame);
   return 0;
 }
 
@@ -175,5 +175,5 @@ ADL_COMMAND("sph", "--times T1,T2,... --out DIR [--set NAME=VALUE]... [picture o
             "two-fluid SPH of the layer, isothermal (paper section 3, Fig. 3)",
             "  adlayer sph --times 0.5,1.05 --out out/sph                 # N = 1000, the paper's run\n"
             "  adlayer sph --times 1 --set sph_particles=4000 --set sph_timestep=rkl2 --out out/n4k\n"
-            "  adlayer sph --times 1 --out out/m --frames out/m/frames --frame-every 20 --layout particles\n",
+            "  adlayer sph --times 1 --out out/m --movie out/m/m.mp4 --frame-count 300 --layout particles\n",
             define_sph);

@@ -20,8 +20,8 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   finish_run_options(o);
   if (o.time_specs.empty()) throw UsageError("--times T1,T2,... is required");
   if (o.render.frame_every > 0)
-    throw UsageError("--frame-every: " + c.solver +
-                     " draws one frame per output time (--times); the step-based option is for sph");
+    throw UsageError("--frame-every: " + c.solver + " draws its frames evenly spaced in t~ "
+                     "(--frame-dt or --frame-count); the step-based option is for sph");
   prepare_out_dir(o.out_dir);
   const TildeUnits u = o.params.tilde_units();
   const std::unique_ptr<Solver> solver = make_solver(c.solver, o.params);
@@ -29,8 +29,13 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   solver->check_reachable(o.times().back());  // beyond the step budget: refused before a step
   const Profile initial = solver->profile();
   const Diagnostics first = solver->diagnostics();
-  PictureOutput pictures(o.render, c.solver);
+  PictureOutput pictures(o.render, c.solver, solver->time(), o.times().back());
   std::vector<std::string> log;
+  auto frame = [&] {
+    return solver_frame(c.solver, o.params, u, o.render.physical_units, initial, solver->profile(),
+                        solver->diagnostics(), first, log);
+  };
+  auto advance = [&](double t) { solver->advance_to(t); };
   io::Table summary{{"t_tilde", "t_yr"}, {}};
   for (const auto& k : c.summary_keys) summary.columns.push_back(k);
   summary.columns.insert(summary.columns.end(), {"steps", "wall_s"});
@@ -40,7 +45,7 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   bar.start(solver->time(), o.times().back(), c.solver);
   solver->set_progress_hook([&bar](double now) { bar.update(now); });
   for (double t : o.times()) {
-    solver->advance_to(t);
+    pictures.advance_to(t, advance, frame);  // through the frame times before t
     bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Profile p = solver->profile();
@@ -62,8 +67,6 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
       std::snprintf(line + len, sizeof line - size_t(len), "  steps = %ld  wall = %.2f s", d.steps, wall);
     std::printf("%s\n", line);
     log.push_back(line);
-    if (pictures.wanted())
-      pictures.add(solver_frame(c.solver, o.params, u, o.render.physical_units, initial, p, d, first, log));
     profiles.push_back(p);
   }
   solver->set_progress_hook(nullptr);
@@ -73,7 +76,7 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   io::write_xdmf_sidecar(o.out_dir + "/" + c.solver + ".h5");  // for ParaView/VisIt
   std::printf("%s: wrote %zu profiles, %s_summary.csv, %s.h5 and %s.xmf to %s\n", c.solver.c_str(),
               profiles.size(), c.solver.c_str(), c.solver.c_str(), c.solver.c_str(), o.out_dir.c_str());
-  pictures.finish();
+  pictures.finish(frame);
   return 0;
 }
 }  // namespace
