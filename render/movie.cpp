@@ -156,7 +156,7 @@ void MovieWriter::encode() {
     }
     lock.lock();
     if (!failure.empty() && error_.empty())
-      error_ = "ffmpeg stopped reading frames after " + std::to_string(written) + " (" + failure + ")";
+      error_ = "it stopped reading after " + std::to_string(written) + " frames: " + failure;
     ++written;
     spare_.push_back(std::move(frame));
     changed_.notify_all();
@@ -231,10 +231,10 @@ void MovieWriter::finish() {
   auto file = std::move(file_);
   if (status != 0 || !error_.empty()) {
     std::string why = status == -1 ? "ffmpeg was killed" : "ffmpeg exited with status " + std::to_string(status);
-    if (!error_.empty()) why = error_ + "; " + why;
     if (!messages.empty()) why += ": " + messages;
+    if (!error_.empty()) why += " (" + error_ + ")";
     file->discard();
-    throw OutputError("movie '" + path_ + "' was not written (" + why + ")");
+    throw OutputError("movie '" + path_ + "': " + why);
   }
   try {
     file->commit();

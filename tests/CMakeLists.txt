@@ -31,6 +31,7 @@ adl_add_tests(linear adl_linear)
 adl_add_tests(render "adl_core;adl_render")
 target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
 adl_add_tests(app adl_solver)
+target_link_libraries(test_clock PRIVATE adl_session)  # Run, its pictures and the Lua API in-process
 # Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
 target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)
 

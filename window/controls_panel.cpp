@@ -39,7 +39,7 @@ void ControlsPanel::draw(const PanelState& state) {
   ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.84f, 0.86f, 0.90f, 1));
   ImGui::PushItemWidth(std::floor(width_ * 0.5f));
   const double t = run.time();
-  const double yr = run.params().tilde_units().time / si::yr;
+  const double yr = run.clock_units().time / si::yr;  // the run's clock (app/session/run.hpp)
   ImGui::Text("t~ = %.4g  (%.3g yr)", t, t * yr);
   ImGui::Text("%.0f frames/s%s", state.frames_per_second, state.held ? "   held" : "");
   if (ImGui::Button(state.playing ? "Pause" : "Play")) actions_.toggle_play();

@@ -64,7 +64,7 @@ render::FrameData bench_frame(const Params& params, const Profile& initial, cons
     ions.trails.push_back(i % 97 == 0 ? std::vector<double>{z - 0.3, z - 0.2, z - 0.1} : std::vector<double>{});
   }
   f.particles.rows = {ions, neutrals};
-  f.hud = app::hud_lines(now.t_tilde, d, d, params);
+  f.hud = app::hud_lines(now.t_tilde, d, d, params, params.tilde_units());
   f.log = {"render-bench: 1000 particles, three panels, HUD"};
   return f;
 }

@@ -92,7 +92,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   // Frames: evenly spaced in t~ (the solver lands on each frame time), or every
   // --frame-every steps (from the per-step hook), with the quasi-static fd solution at the
   // same time as the reference line.
-  app::PictureOutput pictures(o.render, "sph", solver.time(), o.times().back());
+  app::PictureOutput pictures(o.render, "sph", solver.time(), o.times().back(), u.time / si::yr);
   const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
   const Profile initial = solver.profile();
   const Diagnostics first = solver.diagnostics();

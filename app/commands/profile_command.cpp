@@ -29,7 +29,7 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   solver->check_reachable(o.times().back());  // beyond the step budget: refused before a step
   const Profile initial = solver->profile();
   const Diagnostics first = solver->diagnostics();
-  PictureOutput pictures(o.render, c.solver, solver->time(), o.times().back());
+  PictureOutput pictures(o.render, c.solver, solver->time(), o.times().back(), u.time / si::yr);
   std::vector<std::string> log;
   auto frame = [&] {
     return solver_frame(c.solver, o.params, u, o.render.physical_units, initial, solver->profile(),

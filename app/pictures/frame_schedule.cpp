@@ -1,8 +1,12 @@
 #include "app/pictures/frame_schedule.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "solver/io/atomic_file.hpp"
 
 namespace adl::app {
 
@@ -29,6 +33,19 @@ FrameSchedule FrameSchedule::from(const RenderOptions& r, double t_start, double
 double FrameSchedule::time(long k) const {
   if (ends_on_t_end_ && k == count_ - 1) return t_end_;
   return t_start_ + double(k) * dt_;
+}
+
+std::string write_frame_times(const std::string& movie_path, const std::vector<double>& t_tilde,
+                              double yr_per_tilde) {
+  std::filesystem::path p(movie_path);
+  const std::string path = (p.parent_path() / (p.stem().string() + "_frames.csv")).string();
+  std::ostringstream f;
+  f.precision(10);
+  f << "frame,t_tilde,t_yr\n";
+  for (size_t k = 0; k < t_tilde.size(); ++k)
+    f << k << ',' << t_tilde[k] << ',' << t_tilde[k] * yr_per_tilde << '\n';
+  io::write_file_atomically(path, f.str());
+  return path;
 }
 
 }  // namespace adl::app

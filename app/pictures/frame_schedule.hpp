@@ -3,6 +3,8 @@
 // to its last output time, every frame_dt, or frame_count of them (both ends included), or
 // by default RenderOptions::kDefaultMovieSeconds of movie at the movie's fps.
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "app/pictures/render_options.hpp"
 
@@ -30,5 +32,10 @@ class FrameSchedule {
   long count_ = 0;
   bool ends_on_t_end_ = false;
 };
+
+// Beside a movie M.mp4, M_frames.csv: one row per frame, "frame,t_tilde,t_yr" (written
+// atomically); returns its path.
+std::string write_frame_times(const std::string& movie_path, const std::vector<double>& t_tilde,
+                              double yr_per_tilde);
 
 }  // namespace adl::app

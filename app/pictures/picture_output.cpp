@@ -16,8 +16,8 @@ double seconds_since(Clock::time_point start) {
 }  // namespace
 
 PictureOutput::PictureOutput(const RenderOptions& options, std::string command, double t_start,
-                             double t_end)
-    : options_(options), command_(std::move(command)), t_end_(t_end) {
+                             double t_end, double yr_per_tilde)
+    : options_(options), command_(std::move(command)), t_end_(t_end), yr_per_tilde_(yr_per_tilde) {
   if (!options_.wanted()) return;
   if (options_.frame_every == 0) schedule_ = FrameSchedule::from(options_, t_start, t_end);
   layout_ = render::parse_layout(options_.layout);
@@ -66,6 +66,7 @@ void PictureOutput::add(const render::FrameData& frame, double t) {
   if (movie_) {
     try {
       movie_->add(image);
+      movie_times_.push_back(t);
     } catch (const render::OutputError&) {
       try {
         movie_->finish();  // the full reason, with ffmpeg's own message
@@ -98,11 +99,13 @@ void PictureOutput::finish(const FrameFn& final) {
     try {
       const auto start = Clock::now();
       movie_->finish();
-      std::printf("%s: wrote a %d-frame movie to %s (%.1f s of movie; frames built in %.2f s, "
-                  "rendered in %.2f s; %.2f s waiting for the encoder, %.2f s for its end)\n",
-                  name, movie_->frames(), movie_->path().c_str(),
-                  double(movie_->frames()) / options_.fps, build_s_, render_s_, waited,
-                  seconds_since(start));
+      const double end_s = seconds_since(start);
+      const std::string times = write_frame_times(movie_->path(), movie_times_, yr_per_tilde_);
+      std::printf("%s: wrote a %d-frame movie to %s and its frame times to %s (%.1f s of movie; "
+                  "frames built in %.2f s, rendered in %.2f s; %.2f s waiting for the encoder, "
+                  "%.2f s for its end)\n",
+                  name, movie_->frames(), movie_->path().c_str(), times.c_str(),
+                  double(movie_->frames()) / options_.fps, build_s_, render_s_, waited, end_s);
     } catch (const render::OutputError& e) {
       movie_failed(e.what());
     }

@@ -20,9 +20,10 @@ namespace adl::app {
 class PictureOutput {
  public:
   using FrameFn = std::function<render::FrameData()>;  // the frame of the solver's state now
-  // Frames from t_start to t_end, the run's start and its last output time.
+  // Frames from t_start to t_end, the run's start and its last output time; yr_per_tilde
+  // is the run's clock (the movie's M_frames.csv lists each frame's t~ and years).
   PictureOutput(const RenderOptions& options, std::string command, double t_start = 0,
-                double t_end = 0);
+                double t_end = 0, double yr_per_tilde = 0);
   bool wanted() const { return bool(renderer_); }
   const FrameSchedule& schedule() const { return schedule_; }
   // Advances to t through the frame times before it: advance(t_k) then a frame of
@@ -43,7 +44,8 @@ class PictureOutput {
   std::string command_;
   FrameSchedule schedule_;
   long next_ = 0;  // the next frame of the schedule
-  double t_end_ = 0;
+  double t_end_ = 0, yr_per_tilde_ = 0;
+  std::vector<double> movie_times_;  // t~ of the movie's frames
   render::Layout layout_ = render::Layout::Profiles;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::PngSequence> frames_;

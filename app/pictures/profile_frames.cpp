@@ -123,10 +123,10 @@ std::vector<Panel> profile_panels(const std::vector<ProfileCurve>& curves, const
 }
 
 std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
-                                       const Diagnostics& first, const Params& params) {
-  const TildeUnits u = params.tilde_units();
+                                       const Diagnostics& first, const Params& params,
+                                       const TildeUnits& clock) {
   std::vector<render::HudLine> lines;
-  lines.push_back({"t̃", short_number(t_tilde) + "   (" + short_number(t_tilde * u.time / si::yr) + " yr)"});
+  lines.push_back({"t̃", short_number(t_tilde) + "   (" + short_number(t_tilde * clock.time / si::yr) + " yr)"});
   lines.push_back({"steps", std::to_string(now.steps)});
   if (now.dt > 0)
     lines.push_back({"Δt̃", short_number(now.dt, 3) + "   (" + now.limiter + ")"});
@@ -195,7 +195,7 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
   panel_options.cloud_edge_zinf = layer::cloud_edge_zinf(params);
   f.panels = profile_panels(curves, units, params.real("alpha0"), panel_options);
   f.hud_title = solver + " state";
-  f.hud = hud_lines(now.t_tilde, d, first, params);
+  f.hud = hud_lines(now.t_tilde, d, first, params, u);
   f.log = log;
   if (auto p = temperature_panel(now, solver, units, f.panels)) f.panels.push_back(*p);
   return f;

@@ -53,10 +53,12 @@ std::vector<render::Panel> profile_panels(const std::vector<ProfileCurve>& curve
                                           const PlotUnits& units, double alpha0,
                                           const ProfilePanels& options = {});
 
-// Heads-up lines of a solver state: time (t~ and years), steps, dt and its limiter,
-// the diagnostics, their drift from the first state, and the changed parameters.
+// Heads-up lines of a solver state: time (t~ and years of the run's clock, `clock`: the
+// units of its start, app::Run::clock_units()), steps, dt and its limiter, the diagnostics,
+// their drift from the first state, and the changed parameters.
 std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
-                                       const Diagnostics& first, const Params& params);
+                                       const Diagnostics& first, const Params& params,
+                                       const TildeUnits& clock);
 
 // The error of B(z) of `now` against `ref` over the cloud |z| <= 4.5 z_inf (splash-style
 // L1, the relative integral form and Linf), as one line of markup.

@@ -86,7 +86,7 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
     }
   f.particles.rows = {ions, particle_row(s.neutral_table(), "neutrals", render::palette::blue, z_scale)};
   f.hud_title = "sph state";
-  f.hud = hud_lines(now.t_tilde, d, first, params);
+  f.hud = hud_lines(now.t_tilde, d, first, params, u);
   // The live error first, where it cannot be cut off.
   size_t at = std::min<size_t>(1, f.hud.size());
   for (const auto& [name, ref] : references)

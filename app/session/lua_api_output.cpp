@@ -17,7 +17,7 @@ int LuaSession::Access::write_profile(lua_State* L) {
                            ? lua_tostring(L, 1)
                            : sv.name() + "_t" + io::time_label(sv.time()) + ".csv";
     const std::string path = s.output_path(name);
-    io::write_profile_csv(path, sv.profile(), s.run().params().tilde_units());
+    io::write_profile_csv(path, sv.profile(), s.run().clock_units());  // the run's clock
     lua_pushstring(L, path.c_str());
     return 1;
   });
@@ -95,15 +95,19 @@ int LuaSession::Access::movie_start(lua_State* L) {
     no_files(L, "movie_start");
     LuaSession& s = self(L);
     const std::string path = s.output_path(string_arg(L, 1, "movie_start", "file name"));
-    const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : 10;
+    const int fps = lua_type(L, 2) == LUA_TNUMBER ? int(lua_tointeger(L, 2)) : render::MovieOptions{}.fps;
     const std::string layout = lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : "profiles";
     const bool timed = !lua_isnoneornil(L, 4);
     const double frame_dt = timed ? time_arg(L, 4, "movie_start", "frame_dt") : 0.0;
     if (timed) s.run().check_interval("movie_start: frame_dt", frame_dt, s.run().time());
     s.pictures_.movie_start(path, fps, layout);
     s.run().note("movie " + path + " started");
-    if (timed)  // a frame every frame_dt of t~, until movie_stop()
-      s.movie_callback_ = s.run().every(frame_dt, [&s] { s.pictures_.movie_frame(s.run()); });
+    if (timed) {  // a frame now and every frame_dt of t~ after it, until movie_stop()
+      const double now = s.run().time();
+      s.pictures_.movie_frame(s.run());
+      s.movie_callback_ = s.run().every(frame_dt, [&s] { s.pictures_.movie_frame(s.run()); },
+                                        Run::Owner::Scene, now + frame_dt);
+    }
     return 0;
   });
 }

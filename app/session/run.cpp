@@ -74,7 +74,7 @@ void Run::use_solver(const std::string& name) {
   const size_t before = callbacks_.size();
   cancel_all();
   if (callbacks_.size() < before) log_.push_back({t_before, "the previous solver's callbacks cancelled"});
-  for (auto& c : callbacks_) c.next = c.interval;
+  for (auto& c : callbacks_) c.schedule(0.0, 1);
   log_.push_back({0.0, "solver " + name + " started"});
 }
 
@@ -182,7 +182,7 @@ void Run::advance_to(double t) {
       auto it = std::find_if(callbacks_.begin(), callbacks_.end(),
                              [&](const Callback& c) { return c.id == id; });
       if (it == callbacks_.end()) continue;
-      it->next += it->interval;
+      it->schedule(it->origin, it->calls + 1);
       const auto fn = it->fn;
       fn();
       apply_pending();
@@ -191,11 +191,13 @@ void Run::advance_to(double t) {
   }
 }
 
-int Run::every(double interval, std::function<void()> fn, Owner owner) {
+int Run::every(double interval, std::function<void()> fn, Owner owner, double first) {
   const double now = time();
   check_interval("every: interval", interval, now);
-  const double next = (std::floor(now / interval + 1e-9) + 1.0) * interval;
-  callbacks_.push_back({next_id_, interval, next, std::move(fn), owner});
+  Callback c{next_id_, interval, 0.0, std::move(fn), owner};
+  if (first >= 0) c.schedule(first, 0);
+  else c.schedule(0.0, long(std::floor(now / interval + 1e-9)) + 1);
+  callbacks_.push_back(std::move(c));
   return next_id_++;
 }
 
@@ -240,7 +242,8 @@ void Run::restart_from(const std::string& path) {
 void Run::note(const std::string& text) { log_.push_back({time(), text}); }
 
 void Run::save_snapshot(const std::string& path) const {
-  io::write_snapshot(path, io::Snapshot{solver().snapshot(), params_, scene_, command_line, log_});
+  io::write_snapshot(path, io::Snapshot{solver().snapshot(), params_, scene_, command_line, log_,
+                                        clock_units(), time()});
 }
 
 void Run::load_snapshot(const std::string& path) {
@@ -257,6 +260,7 @@ void Run::load_snapshot(const std::string& path) {
   params_ = snap.params;
   solver_ = std::move(s);
   remember_start();
+  if (snap.clock) clock_units_ = *snap.clock;  // the run's clock, not the changed parameters
   for (auto& r : references_) {
     r = make_solver(r->name(), params_);
     r->advance_to(solver_->time());
@@ -264,7 +268,7 @@ void Run::load_snapshot(const std::string& path) {
   log_ = snap.log;
   pending_.clear();
   for (auto& c : callbacks_)
-    c.next = (std::floor(solver_->time() / c.interval + 1e-9) + 1.0) * c.interval;
+    c.schedule(0.0, long(std::floor(solver_->time() / c.interval + 1e-9)) + 1);
   log_.push_back({solver_->time(), "restored from " + path});
 }
 

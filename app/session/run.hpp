@@ -39,7 +39,10 @@ class Run {
   double time() const;  // t~ (0 before a solver is chosen)
   // The units of the solver's t~ clock: those of the parameters when it started, so that a
   // mid-run change of gamma_ad or ion_c changes the physics, not the meaning of t~ or years.
+  // Every time shown or written (frames, HUD, window, CSV t_yr, time_yr(), snapshots) uses
+  // it: physical time = t~ x clock_units().time, the integral of dt over the t_AD of each step.
   TildeUnits clock_units() const { return solver_ ? clock_units_ : params_.tilde_units(); }
+  double time_yr() const { return time() * clock_units().time / si::yr; }
   // The main solver's state when it started (or was restored): drawn under the current one.
   const Profile& initial_profile() const { return initial_profile_; }
   const Diagnostics& first_diagnostics() const { return first_diagnostics_; }
@@ -52,7 +55,10 @@ class Run {
   // new solver (use_solver) and cancel_all() remove them; the host's (the window's) stay.
   enum class Owner { Scene, Host };
   // The interval must be finite and at least kMinInterval x max(1, t~) (see check_interval).
-  int every(double interval, std::function<void()> fn, Owner owner = Owner::Scene);
+  // The calls fall on first + k interval (k = 0, 1, ...; a product, no drift); first < 0:
+  // on the multiples of interval after now.
+  int every(double interval, std::function<void()> fn, Owner owner = Owner::Scene,
+            double first = -1);
   // The smallest interval of callbacks (and of advance_until's checks), relative to
   // max(1, t~): far above the 1e-12 (relative) within which Run takes a time as reached and
   // the solvers land on it, so that every call falls on a time of its own.
@@ -88,6 +94,9 @@ class Run {
     double interval, next;
     std::function<void()> fn;
     Owner owner;
+    double origin = 0;  // next = origin + calls x interval
+    long calls = 0;
+    void schedule(double from, long k) { origin = from, calls = k, next = from + double(k) * interval; }
   };
   Params params_;
   std::string scene_;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/pictures/frame_schedule.hpp"
 #include "app/pictures/paper_figures.hpp"
 #include "app/pictures/profile_frames.hpp"
 #include "app/pictures/sph_frame.hpp"
@@ -12,7 +13,16 @@
 namespace adl::app {
 
 RunPictures::RunPictures() = default;
-RunPictures::~RunPictures() = default;
+RunPictures::~RunPictures() {
+  if (!movie_) return;
+  try {
+    const std::string path = movie_->path();
+    const int n = movie_stop();
+    std::printf("the session ended with a movie recording: wrote its %d frames to %s\n", n, path.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+  }
+}
 
 void RunPictures::set_size(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
@@ -78,11 +88,14 @@ void RunPictures::movie_start(const std::string& path, int fps, const std::strin
   render::MovieOptions opt;
   opt.fps = fps;
   movie_ = std::make_unique<render::MovieWriter>(path, width_, height_, opt);
+  movie_times_.clear();
 }
 
 void RunPictures::movie_frame(Run& run) {
   if (!movie_) throw std::runtime_error("no movie is recording: call movie_start(path) first");
   movie_->add(renderer().render(build(run), movie_layout_));
+  movie_times_.push_back(run.time());
+  movie_yr_per_tilde_ = run.clock_units().time / si::yr;
 }
 
 int RunPictures::movie_stop() {
@@ -90,6 +103,7 @@ int RunPictures::movie_stop() {
   const int n = movie_->frames();
   auto m = std::move(movie_);
   m->finish();
+  write_frame_times(m->path(), movie_times_, movie_yr_per_tilde_);
   return n;
 }
 

@@ -4,6 +4,7 @@
 // run's parameters (app/pictures/ builds the frames).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/session/run.hpp"
 #include "render/frame.hpp"
@@ -17,14 +18,17 @@ class ParticleTrails;
 class RunPictures {
  public:
   RunPictures();
-  ~RunPictures();
+  ~RunPictures();  // a movie still recording is finished (as movie_stop() would)
   // Each throws std::runtime_error with a clear message (no renderer built, no ffmpeg, ...).
   void set_size(int width, int height);
   void set_physical_units(bool physical) { physical_ = physical; }
   void frame(Run& run, const std::string& path, const std::string& layout);
+  // A movie through ffmpeg (render/movie.hpp: encoded by a thread while the run goes on).
   void movie_start(const std::string& path, int fps, const std::string& layout);
   void movie_frame(Run& run);
-  int movie_stop();  // frames written
+  // Finishes the movie and writes its frame times beside it (M_frames.csv: t~ and years of
+  // the run's clock); returns the frames written. A failed ffmpeg throws, no file is left.
+  int movie_stop();
   // The paper's figure n (1: initial layer; 2: fd at t~ = 0, 3, 5, 10, 20; 3: sph and fd B(z)
   // at t = 0 and 5.65e4 yr) from the run's
   // parameters, in its own layout and size (as `adlayer figures` draws it).
@@ -38,6 +42,8 @@ class RunPictures {
   render::Renderer& renderer();
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
+  std::vector<double> movie_times_;  // t~ of each frame
+  double movie_yr_per_tilde_ = 0;
   render::Layout movie_layout_ = render::Layout::Profiles;
   int width_ = 1280, height_ = 720;
   bool physical_ = false;

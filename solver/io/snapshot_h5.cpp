@@ -54,6 +54,16 @@ void write_snapshot(const std::string& path, const Snapshot& snap) {
   for (const auto& [name, data] : snap.state.arrays)
     write_state_array(h5, "/state/" + name, data,
                       state_quantity(snap.state.solver, name, snap.state.units, u));
+  if (snap.clock) {  // the clock's time unit and the speeds made of it (docs/file-format.md)
+    h5.group("/clock");
+    h5.attribute("/clock", "description", std::string("units of the run's t~ clock: the start's "
+                                                      "(a mid-run change of ion_c keeps them)"));
+    h5.attribute("/clock", "time_s", snap.clock->time);
+    h5.attribute("/clock", "velocity_m_s", snap.clock->velocity);
+    h5.attribute("/clock", "vd_m_s", snap.clock->vd);
+    h5.attribute("/clock", "t_tilde", snap.t_tilde);
+    h5.attribute("/clock", "t_yr", snap.t_tilde * snap.clock->time / si::yr);
+  }
   // The log as one dataset of strings (one attribute per entry made writing quadratic in
   // its length); an empty log is no /log at all.
   if (!snap.log.empty()) {
@@ -128,6 +138,19 @@ Snapshot read_snapshot(const std::string& path) {
     } catch (const ParamError& e) {
       throw std::runtime_error("snapshot '" + path + "': " + e.what());
     }
+  }
+  if (h5.exists("/clock") && h5.has_attribute("/clock", "time_s")) {
+    TildeUnits c = s.params.tilde_units();
+    const char* names[] = {"time_s", "velocity_m_s", "vd_m_s"};
+    double* fields[] = {&c.time, &c.velocity, &c.vd};
+    for (int i = 0; i < 3; ++i) {
+      const double v = h5.has_attribute("/clock", names[i]) ? h5.attribute_double("/clock", names[i]) : NAN;
+      if (!std::isfinite(v) || v <= 0)
+        throw std::runtime_error("snapshot '" + path + "': /clock " + names[i] +
+                                 " is not a positive finite number (corrupt file?)");
+      *fields[i] = v;
+    }
+    s.clock = c;
   }
   if (h5.has_attribute("/provenance", "scene")) s.scene = h5.attribute_string("/provenance", "scene");
   if (h5.has_attribute("/provenance", "command_line"))

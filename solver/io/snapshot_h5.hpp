@@ -4,6 +4,7 @@
 // command line, scene) and the log of mid-run changes (/log, a dataset of strings; files
 // before it held one attribute per entry, still read).
 // Layout in docs/file-format.md.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,10 @@ struct Snapshot {
   std::string scene;
   std::string command_line;
   std::vector<LogEntry> log;
+  // The units of the run's t~ clock (those of the parameters when the solver started: a
+  // mid-run change of ion_c or gamma_ad leaves them), in /clock; absent in older files.
+  std::optional<TildeUnits> clock = std::nullopt;
+  double t_tilde = 0;  // the solver's time (written as /clock t_tilde and t_yr)
 };
 
 void write_snapshot(const std::string& path, const Snapshot& snap);

@@ -29,7 +29,7 @@ TEST(Cli, EveryCommandHasHelpWithUsageAndExamples) {
 
 TEST(Cli, HelpShowsDefaultsUnitsAndChoices) {
   const Result fd = run("fd --help");
-  EXPECT_TRUE(has(fd, "--fps INT:INT in 1..240=10")) << fd.output;   // range and default
+  EXPECT_TRUE(has(fd, "--fps INT:INT in 1..240=25")) << fd.output;   // range and default
   EXPECT_TRUE(has(fd, "paper-fig3")) << fd.output;                   // the layouts
   EXPECT_TRUE(has(fd, "{tilde,physical}")) << fd.output;             // the units
   EXPECT_TRUE(has(fd, "'yr' suffix")) << fd.output;                  // the time unit

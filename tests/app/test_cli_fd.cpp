@@ -105,14 +105,14 @@ TEST(CliGrid, DrawsItsLastFrameThroughTheSharedRunner) {
   EXPECT_TRUE(fs::exists(out / "grid_summary.csv"));
 }
 
-TEST(CliSph, FramesPerOutputTimeAndEveryKSteps) {
+TEST(CliSph, FramesEveryFrameDtAndEveryKSteps) {
   const fs::path out = temp_dir("sph_frames");
   Result r = run("sph --set sph_particles=200 --times 0.02,0.04 --out " + out.string() +
-                 " --frames " + (out / "f").string() + " --layout full");
+                 " --frames " + (out / "f").string() + " --layout full --frame-dt 0.02");
   ASSERT_EQ(r.code, 0) << r.output;
   size_t n = 0;
   for (const auto& e : fs::directory_iterator(out / "f")) n += e.path().extension() == ".png";
-  EXPECT_EQ(n, 2u);
+  EXPECT_EQ(n, 3u);  // t~ = 0, 0.02, 0.04
   const fs::path out2 = temp_dir("sph_every");
   r = run("sph --set sph_particles=200 --times 0.04 --out " + out2.string() + " --frames " +
           (out2 / "f").string() + " --frame-every 25");

@@ -56,7 +56,7 @@ TEST(RenderCli, FdWritesFramesLastPngAndMovie) {
   const fs::path d = temp_dir("fd");
   const Result r = run(std::string(kFd) + "--out " + d.string() + " --frames " + (d / "frames").string() +
                        " --png " + (d / "last.png").string() + " --movie " + (d / "fd.mp4").string() +
-                       " --size 320x180 --layout full");
+                       " --size 320x180 --layout full --frame-count 3");  // t~ = 0, 0.5, 1
   // without ffmpeg the movie fails: the other outputs are written and the run exits 1
   const bool have_ffmpeg = !adl::render::find_executable("ffmpeg").empty();
   ASSERT_EQ(r.code, have_ffmpeg ? 0 : 1) << r.output;
@@ -131,7 +131,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadOption{"--units si --png x.png", "allowed are tilde, physical"},
                       BadOption{"--fps 0 --movie m.mp4", "--fps"},
                       BadOption{"--movie m.avi", "must end in .mp4"},
-                      BadOption{"--frame-every 5 --png x.png", "one frame per output time"}));
+                      BadOption{"--frame-every 5 --png x.png", "evenly spaced in t~"},
+                      BadOption{"--frame-dt 0 --movie m.mp4", "--frame-dt: '0' is not allowed"},
+                      BadOption{"--frame-dt 1e-6 --movie m.mp4", "more than 100000 frames"},
+                      BadOption{"--frame-dt 0.1 --frame-count 5 --movie m.mp4", "at most one"},
+                      BadOption{"--frame-count 0 --movie m.mp4", "--frame-count"}));
 
 TEST(RenderCli, FiguresCommandWritesFig1AndFig2) {
   const fs::path d = temp_dir("figures");

@@ -123,7 +123,7 @@ TEST(RenderFrames, HudLinesCarryTimeDriftAndChangedParameters) {
   now.steps = 42;
   now.dt = 0.01;
   now.limiter = "fd_dt_max";
-  const auto lines = hud_lines(1.0, now, first, params);
+  const auto lines = hud_lines(1.0, now, first, params, params.tilde_units());
   auto value_of = [&](const std::string& key) {
     for (const auto& l : lines)
       if (l.key == key) return l.value;
@@ -165,14 +165,14 @@ TEST(RenderFrames, PictureOutputWritesFramesAndTheLastPng) {
   options.frames_dir = (d / "frames").string();
   options.png_path = (d / "last.png").string();
   {
-    PictureOutput out(options, "test");
+    PictureOutput out(options, "test", 0.0, 1.0);
     ASSERT_TRUE(out.wanted());
     render::FrameData f;
     f.title = "one";
-    out.add(f);
+    out.add(f, 0.0);
     f.title = "two";
-    out.add(f);
-    out.finish();
+    out.add(f, 1.0);  // at the end: the last PNG
+    out.finish([&] { return f; });
   }
   EXPECT_TRUE(fs::is_regular_file(d / "frames" / "test_00000.png"));
   EXPECT_TRUE(fs::is_regular_file(d / "frames" / "test_00001.png"));
