@@ -104,7 +104,7 @@ int LuaSession::Access::movie_start(lua_State* L) {
     s.run().note("movie " + path + " started");
     if (timed) {  // a frame now and every frame_dt of t~ after it, until movie_stop()
       const double now = s.run().time();
-      s.pictures_.movie_frame(s.run());
+      if (s.run().has_solver()) s.pictures_.movie_frame(s.run());
       s.movie_callback_ = s.run().every(frame_dt, [&s] { s.pictures_.movie_frame(s.run()); },
                                         Run::Owner::Scene, now + frame_dt);
     }

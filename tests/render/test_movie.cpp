@@ -124,6 +124,26 @@ TEST(Movie, SphFramesAreEvenlySpacedInTime) {
   fs::remove_all(d);
 }
 
+// A scene's timed movie: a frame at movie_start and every frame_dt after it, until
+// movie_stop() (which returns the count and writes the frame times).
+TEST(Movie, SceneMovieWithFrameDtIsEvenlySpacedFromItsStart) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const fs::path d = adl::testing::unique_temp_dir("movie_scene");
+  fs::create_directories(d);
+  const fs::path scene = d / "m.lua";
+  std::ofstream(scene) << "set('sph_particles', 200)\nsolver('sph')\nframe_size(160, 96)\n"
+                          "advance_to(0.01)\nmovie_start('m.mp4', 25, 'profiles', 0.0075)\n"
+                          "advance_to(0.04)\nprint('frames=' .. movie_stop())\nadvance_to(0.05)\n";
+  const CommandResult r = run("run " + scene.string() + " --quiet --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames=5"), std::string::npos) << r.output;  // 0.01 + k 0.0075, k <= 4
+  EXPECT_EQ(probe_frame_count(d / "m.mp4"), 5);
+  const std::vector<double> t = frame_times(d / "m_frames.csv");
+  ASSERT_EQ(t.size(), 5u);
+  expect_evenly_spaced(t, 0.01, 0.0075);
+  fs::remove_all(d);
+}
+
 // Flat frames of the palette's colours come back from the H.264 movie within a few levels
 // (BT.709 limited range, tagged, so ffmpeg decodes with the matrix it was encoded with).
 TEST(Movie, ColoursSurviveTheEncoding) {
