@@ -35,17 +35,19 @@ double FrameSchedule::time(long k) const {
   return t_start_ + double(k) * dt_;
 }
 
-std::string write_frame_times(const std::string& movie_path, const std::vector<double>& t_tilde,
-                              double yr_per_tilde) {
-  std::filesystem::path p(movie_path);
-  const std::string path = (p.parent_path() / (p.stem().string() + "_frames.csv")).string();
+std::string frame_times_path(const std::string& movie_path) {
+  const std::filesystem::path p(movie_path);
+  return (p.parent_path() / (p.stem().string() + "_frames.csv")).string();
+}
+
+void write_frame_times(const std::string& path, const std::vector<double>& t_tilde,
+                       double yr_per_tilde) {
   std::ostringstream f;
   f.precision(10);
   f << "frame,t_tilde,t_yr\n";
   for (size_t k = 0; k < t_tilde.size(); ++k)
     f << k << ',' << t_tilde[k] << ',' << t_tilde[k] * yr_per_tilde << '\n';
   io::write_file_atomically(path, f.str());
-  return path;
 }
 
 }  // namespace adl::app

@@ -33,9 +33,10 @@ class FrameSchedule {
   bool ends_on_t_end_ = false;
 };
 
-// Beside a movie M.mp4, M_frames.csv: one row per frame, "frame,t_tilde,t_yr" (written
-// atomically); returns its path.
-std::string write_frame_times(const std::string& movie_path, const std::vector<double>& t_tilde,
-                              double yr_per_tilde);
+// The frame times of a movie M.mp4: M_frames.csv beside it.
+std::string frame_times_path(const std::string& movie_path);
+// One row per frame, "frame,t_tilde,t_yr", written atomically to `csv_path`.
+void write_frame_times(const std::string& csv_path, const std::vector<double>& t_tilde,
+                       double yr_per_tilde);
 
 }  // namespace adl::app

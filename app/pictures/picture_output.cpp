@@ -62,7 +62,10 @@ void PictureOutput::add(const render::FrameData& frame, double t) {
   const render::Image& image = renderer_->render(frame, layout_);
   render_s_ += seconds_since(start);
   ++drawn_;
-  if (frames_) frames_->write(image);
+  if (frames_) {
+    frames_->write(image);
+    frame_times_.push_back(t);
+  }
   if (movie_) {
     try {
       movie_->add(image);
@@ -92,7 +95,10 @@ void PictureOutput::finish(const FrameFn& final) {
   }
   if (frames_) {
     frames_->finish();
-    std::printf("%s: wrote %d frames to %s\n", name, frames_->count(), options_.frames_dir.c_str());
+    const std::string times = options_.frames_dir + "/" + command_ + "_frames.csv";
+    write_frame_times(times, frame_times_, yr_per_tilde_);
+    std::printf("%s: wrote %d frames and their times (%s) to %s\n", name, frames_->count(),
+                times.c_str(), options_.frames_dir.c_str());
   }
   if (movie_) {
     const double waited = movie_->wait_seconds();
@@ -100,7 +106,8 @@ void PictureOutput::finish(const FrameFn& final) {
       const auto start = Clock::now();
       movie_->finish();
       const double end_s = seconds_since(start);
-      const std::string times = write_frame_times(movie_->path(), movie_times_, yr_per_tilde_);
+      const std::string times = frame_times_path(movie_->path());
+      write_frame_times(times, movie_times_, yr_per_tilde_);
       std::printf("%s: wrote a %d-frame movie to %s and its frame times to %s (%.1f s of movie; "
                   "frames built in %.2f s, rendered in %.2f s; %.2f s waiting for the encoder, "
                   "%.2f s for its end)\n",

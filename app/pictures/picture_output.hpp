@@ -21,7 +21,8 @@ class PictureOutput {
  public:
   using FrameFn = std::function<render::FrameData()>;  // the frame of the solver's state now
   // Frames from t_start to t_end, the run's start and its last output time; yr_per_tilde
-  // is the run's clock (the movie's M_frames.csv lists each frame's t~ and years).
+  // is the run's clock (the movie's M_frames.csv and the PNGs' DIR/<command>_frames.csv list
+  // each frame's t~ and years).
   PictureOutput(const RenderOptions& options, std::string command, double t_start = 0,
                 double t_end = 0, double yr_per_tilde = 0);
   bool wanted() const { return bool(renderer_); }
@@ -45,7 +46,7 @@ class PictureOutput {
   FrameSchedule schedule_;
   long next_ = 0;  // the next frame of the schedule
   double t_end_ = 0, yr_per_tilde_ = 0;
-  std::vector<double> movie_times_;  // t~ of the movie's frames
+  std::vector<double> movie_times_, frame_times_;  // t~ of the movie's frames, of the PNGs
   render::Layout layout_ = render::Layout::Profiles;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::PngSequence> frames_;

@@ -103,7 +103,7 @@ int RunPictures::movie_stop() {
   const int n = movie_->frames();
   auto m = std::move(movie_);
   m->finish();
-  write_frame_times(m->path(), movie_times_, movie_yr_per_tilde_);
+  write_frame_times(frame_times_path(m->path()), movie_times_, movie_yr_per_tilde_);
   return n;
 }
 

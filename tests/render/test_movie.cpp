@@ -84,12 +84,17 @@ TEST(Movie, FrameDtSpacesTheFramesByItUpToTheLastOutputTime) {
   if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
   const fs::path d = adl::testing::unique_temp_dir("movie_dt");
   const CommandResult r = run(std::string(kFd) + "--out " + d.string() + " --movie " +
-                              (d / "m.mp4").string() + " --frame-dt 0.3");
+                              (d / "m.mp4").string() + " --frame-dt 0.3 --frames " +
+                              (d / "png").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(probe_frame_count(d / "m.mp4"), 4);  // t~ = 0, 0.3, 0.6, 0.9
   const std::vector<double> t = frame_times(d / "m_frames.csv");
   ASSERT_EQ(t.size(), 4u);
   expect_evenly_spaced(t, 0.0, 0.3);
+  // the PNGs are the same frames, with their times listed too
+  EXPECT_TRUE(fs::exists(d / "png" / "fd_00003.png"));
+  EXPECT_FALSE(fs::exists(d / "png" / "fd_00004.png"));
+  EXPECT_EQ(frame_times(d / "png" / "fd_frames.csv"), t);
   // the output times are still written where they were asked
   EXPECT_TRUE(fs::exists(d / "fd_t0.5.csv"));
   EXPECT_TRUE(fs::exists(d / "fd_t1.csv"));
