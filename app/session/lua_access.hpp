@@ -132,6 +132,8 @@ struct LuaSession::Access {
   static int history(lua_State* L);
   static int console(lua_State* L);
   static int help(lua_State* L);
+  static int condensations(lua_State* L);  // lua_api_layer2d.cpp
+  static int linear_mode(lua_State* L);
 };
 
 }  // namespace adl::app

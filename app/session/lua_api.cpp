@@ -341,6 +341,15 @@ const std::vector<ApiFunction>& api_functions() {
       {"history", "history()", "the log as a list of strings", A::history},
       {"console", "console()",
        "hand over to the interactive console when the scene ends", A::console},
+      {"condensations", "condensations([threshold])",
+       "the 2D layer's condensations: {count, spacing, contrast, t, list = {{x, width, mass, "
+       "flux, mass_to_flux, peak_rho, contrast}, ...}} where the column exceeds threshold "
+       "(1.5) times its mean; z~, rho~, mass_to_flux against the initial layer's",
+       A::condensations},
+      {"linear_mode", "linear_mode()",
+       "the linear theory's fastest even mode for the current parameters (frozen flux or "
+       "drift as sph_drift): {k_fastest, k_fastest_zinf, lambda_fastest, lambda_fastest_zinf, "
+       "s_fastest, k_marginal_zinf, flux}, 1/z~, z~, 1/t~", A::linear_mode},
       {"help", "help()", "list these functions", A::help},
   };
   return f;
