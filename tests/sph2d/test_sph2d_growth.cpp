@@ -84,6 +84,24 @@ INSTANTIATE_TEST_SUITE_P(
              std::to_string(c.particles);
     });
 
+// The measured rate converges on the linear theory's as the particles' spacing falls:
+// alpha0 = 0, k z_inf = 0.8 (the largest error of the table at N = 4096), N = 1024, 4096,
+// 16384: measured -3.9 %, -2.6 %, +1.1 %.
+TEST(Growth, RateConvergesWithN) {
+  double previous = 1.0;
+  for (long n : {1024L, 4096L, 16384L}) {
+    const Case c{0, false, 0.80, n};
+    const linear::LayerModel model = linear::LayerModel::from(case_params(c));
+    const double s_lin = linear::growth_rate(model, c.k_zinf / model.z_inf(),
+                                             linear::Parity::Even, linear::Flux::Frozen);
+    const double err = std::abs(measure(c, kEfolds / s_lin, 4.0 * s_lin).s / s_lin - 1.0);
+    std::printf("N = %ld: |s / s_linear - 1| = %.4f\n", n, err);
+    EXPECT_LT(err, previous) << "N = " << n;
+    previous = err;
+  }
+  EXPECT_LT(previous, 0.02);
+}
+
 // Beyond the marginal k z_inf = 1 (Ledoux; the frozen field's too) the mode oscillates
 // without growing: its amplitude stays below twice the initial one over t~ = 1 (about 6
 // dynamical times).
