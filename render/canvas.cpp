@@ -14,6 +14,11 @@ Color palette::cycle(size_t i) {
   return colors[i % (sizeof(colors) / sizeof(colors[0]))];
 }
 
+Color palette::reference_shade(size_t i) {
+  static const Color shades[] = {reference, black, {110, 110, 110, 255}};
+  return shades[i % (sizeof(shades) / sizeof(shades[0]))];
+}
+
 ImU32 to_imgui(Color c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 
 Theme Theme::light() {
@@ -25,6 +30,7 @@ Theme Theme::light() {
   t.text = IM_COL32(20, 20, 20, 255);
   t.muted_text = IM_COL32(90, 90, 90, 255);
   t.shade = IM_COL32(205, 205, 205, 255);
+  t.mark = IM_COL32(252, 222, 160, 255);  // warm tint: a meaning apart from the grey
   t.legend_background = IM_COL32(255, 255, 255, 240);
   return t;
 }

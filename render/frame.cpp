@@ -109,9 +109,17 @@ FrameGeometry Renderer::geometry(const FrameData& frame, Layout layout) const {
   }
   const Rect body{margin, top, W - margin, H - margin};
   const size_t np = frame.panels.size();
-  auto row_of_panels = [&](const Rect& r, size_t n) {
+  auto one_row = [&](const Rect& r, size_t n) {
     for (const auto& [x0, x1] : split(r.x0, r.x1, n, gap))
       g.panels.push_back(layout_panel(frame.panels[g.panels.size()], {x0, r.y0, x1, r.y1}, f));
+  };
+  // Up to four panels side by side; five or more in two rows (the first one the fuller).
+  auto row_of_panels = [&](const Rect& r, size_t n) {
+    if (n <= 4) return one_row(r, n);
+    const size_t first = (n + 1) / 2;
+    const auto rows = split(r.y0, r.y1, 2, gap);
+    one_row({r.x0, rows[0].first, r.x1, rows[0].second}, first);
+    one_row({r.x0, rows[1].first, r.x1, rows[1].second}, n - first);
   };
   auto strip_at = [&](const Rect& r) {
     g.has_strip = !frame.particles.empty();
@@ -138,6 +146,8 @@ FrameGeometry Renderer::geometry(const FrameData& frame, Layout layout) const {
       float x0 = 0, x1 = W;
       for (const auto& p : g.panels) x0 = std::max(x0, p.plot.x0), x1 = std::min(x1, p.plot.x1);
       for (auto& p : g.panels) p.plot.x0 = p.x.p0 = x0, p.plot.x1 = p.x.p1 = x1;
+      for (size_t i = 0; i < g.panels.size(); ++i)
+        place_legend_and_notes(frame.panels[i], g.panels[i], f);
       break;
     }
     case Layout::Particles: {

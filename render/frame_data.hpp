@@ -28,8 +28,19 @@ constexpr Color orange{230, 159, 0, 255};
 constexpr Color sky{86, 180, 233, 255};
 constexpr Color black{0, 0, 0, 255};
 constexpr Color grey{120, 120, 120, 255};
+constexpr Color yellow{240, 228, 66, 255};
 // The i-th colour of a series cycle (blue, vermillion, green, purple, orange, sky, black).
 Color cycle(size_t i);
+// What each colour means, the same in the strip, the panels and the window.
+constexpr Color ion = vermillion;           // ions (particles and their profiles)
+constexpr Color neutral = blue;             // neutrals
+constexpr Color ion_bared = yellow;         // a bared ion (disc with a black rim)
+constexpr Color ion_escaped = purple;       // an escaped ion (diamond with a black rim)
+constexpr Color followed = black;           // the followed ion (ring and label)
+constexpr Color reference = {70, 70, 70, 255};  // reference solutions: dark grey lines
+constexpr Color initial = {150, 150, 150, 255}; // the initial state: light grey dashes
+// The i-th reference line's colour (dark greys), so that references stay neutral lines.
+Color reference_shade(size_t i);
 }  // namespace palette
 
 struct Axis {
@@ -67,6 +78,10 @@ struct Panel {
   Corner notes_corner = Corner::TopLeft;  // moved next to the legend if the two would overlap
   std::vector<Interval> shaded;      // grey bands over the full height (e.g. out of cloud)
   std::string shaded_label;          // legend entry of the bands, empty for none
+  // A second kind of band, in its own (warm) tint and legend entry, for one other meaning
+  // (e.g. the isobarically unstable stretches): one meaning per shading.
+  std::vector<Interval> marked;
+  std::string marked_label;
   std::vector<Series> series;
   std::vector<std::string> notes;    // drawn inside the plot, top left (e.g. "L1 = 2.3e-3")
 };
@@ -75,7 +90,8 @@ struct Panel {
 enum ParticleFlag : uint8_t {
   kParticleBoundary = 1,  // boundary (ghost) particle: hollow marker
   kParticleBared = 2,     // bared ion (no neutral neighbour): highlighted
-  kParticleEscaped = 4,   // ion that left the cloud: highlighted
+  kParticleEscaped = 4,   // ion that left the cloud: a diamond
+  kParticleFollowed = 8,  // the followed ion: a black ring and its label
 };
 
 struct ParticleRow {
@@ -83,6 +99,9 @@ struct ParticleRow {
   Color color = palette::blue;
   std::vector<double> z;
   std::vector<uint8_t> flags;     // empty or one per particle (ParticleFlag bits)
+  // Empty or one per particle: the marker's place across the band follows the id (stable
+  // when the order changes), else the index.
+  std::vector<long> ids;
   // Optional short trails, one per particle (empty vectors allowed): earlier positions,
   // oldest first. Drawn fading towards the oldest.
   std::vector<std::vector<double>> trails;
@@ -93,11 +112,17 @@ struct ParticleStrip {
   Axis x;                         // z axis (log is ignored)
   std::vector<Interval> shaded;
   std::vector<ParticleRow> rows;  // drawn top to bottom
+  // Counters drawn inside the plot's bottom left and right corners (e.g. escapes by side).
+  std::string note_left, note_right;
+  std::string followed_label;     // next to the kParticleFollowed marker, e.g. "ion 17"
   bool empty() const { return rows.empty(); }
 };
 
+// Key and value are markup (text.hpp). A wide line puts its value on the row below the key,
+// right-aligned: whether it does depends on the line, not on its value, so rows stay put.
 struct HudLine {
   std::string key, value;
+  bool wide = false;
 };
 
 struct FrameData {

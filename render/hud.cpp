@@ -50,24 +50,41 @@ void draw_hud_panel(const char* id, const std::string& title, const std::vector<
                     std::vector<SolidFill>& fills) {
   const Rect content = begin_panel(id, title, rect, fills);
   ImDrawList* list = ImGui::GetWindowDrawList();
-  const TextStyle style{f.hud, f.small, false};
+  const TextStyle style{f.hud, f.small, true}, smaller{f.small, f.small, true};
   float key_w = 0;
-  for (const auto& l : lines) key_w = std::max(key_w, measure_text(style, l.key).x);
-  key_w = std::min(key_w, 0.55f * content.width());
+  for (const auto& l : lines)
+    if (!l.wide) key_w = std::max(key_w, measure_text(style, l.key).x);
+  key_w = std::min(key_w, 0.5f * content.width());
   const float line_h = std::floor(f.hud->FontSize * 1.3f);
-  float y = content.y0;
   const float value_x = std::floor(content.x0 + key_w + 10 * f.scale);
+  // Text that does not fit its room is drawn smaller, then cut with an ellipsis: never
+  // past the panel's edge. Returns the width drawn.
+  auto fitted = [&](const std::string& text, float room, ImVec2 at, ImU32 color, bool right) {
+    for (const TextStyle* s : {&style, &smaller}) {
+      const float w = measure_text(*s, text).x;
+      if (w <= room) {
+        draw_text(list, *s, ImVec2(std::floor(right ? at.x + room - w : at.x), at.y), color, text);
+        return;
+      }
+    }
+    std::string cut = text;
+    while (!cut.empty() && measure_text(smaller, cut + "…").x > room) {
+      cut.pop_back();
+      while (!cut.empty() && (uint8_t(cut.back()) & 0xC0) == 0x80) cut.pop_back();
+      if (!cut.empty() && (uint8_t(cut.back()) & 0xC0) == 0xC0) cut.pop_back();
+    }
+    draw_text(list, smaller, at, color, cut + "…");
+  };
+  float y = content.y0;
   for (const auto& l : lines) {
-    if (y + line_h > content.y1) break;
-    draw_text(list, style, ImVec2(content.x0, y), theme.muted_text, l.key);
-    // A value too wide for its column goes right-aligned on the next line.
-    const float w = measure_text(style, l.value).x;
-    if (value_x + w > content.x1 && w <= content.width()) {
+    if (y + line_h * (l.wide ? 2 : 1) > content.y1) break;
+    if (l.wide) {
+      fitted(l.key, content.width(), ImVec2(content.x0, y), theme.muted_text, false);
       y += line_h;
-      if (y + line_h > content.y1) break;
-      draw_text(list, style, ImVec2(std::floor(content.x1 - w), y), theme.text, l.value);
+      fitted(l.value, content.width(), ImVec2(content.x0, y), theme.text, true);
     } else {
-      draw_text(list, style, ImVec2(value_x, y), theme.text, l.value);
+      fitted(l.key, key_w, ImVec2(content.x0, y), theme.muted_text, false);
+      fitted(l.value, content.x1 - value_x, ImVec2(value_x, y), theme.text, false);
     }
     y += line_h;
   }

@@ -68,7 +68,13 @@ PanelGeometry layout_panel(const Panel& panel, const Rect& outer, const Fonts& f
   g.x.p1 = g.plot.x1;
   g.y.p0 = g.plot.y1;  // y grows upwards
   g.y.p1 = g.plot.y0;
+  place_legend_and_notes(panel, g, f);
   return g;
+}
+
+void place_legend_and_notes(const Panel& panel, PanelGeometry& g, const Fonts& f) {
+  g.legend = legend_box(panel, g, f);
+  g.notes = notes_box(panel, g, g.legend, f);
 }
 
 void draw_panel(Canvas& canvas, const Panel& panel, const PanelGeometry& g, const Fonts& f,
@@ -82,6 +88,7 @@ void draw_panel(Canvas& canvas, const Panel& panel, const PanelGeometry& g, cons
                              g.y.log ? log_tick_target(r, f) : y_tick_target(r, f));
   canvas.push_clip(r);
   draw_bands(canvas, panel.shaded, g.x, r, theme.shade);
+  draw_bands(canvas, panel.marked, g.x, r, theme.mark);
   for (const auto& t : xt)
     if (t.major) {
       const float x = std::floor(g.x.to_pixel(t.value)) + 0.5f;
@@ -124,8 +131,8 @@ void draw_panel(Canvas& canvas, const Panel& panel, const PanelGeometry& g, cons
   if (!panel.title.empty())
     draw_text_aligned(list, titles, ImVec2(0.5f * (r.x0 + r.x1), r.y0 - p), 0.5f, 1.0f, theme.text,
                       panel.title);
-  const Rect legend = draw_legend(canvas, panel, r, f, theme);
-  draw_notes(canvas.get(4096), panel, r, legend, f, theme);
+  draw_legend(canvas, panel, g, f, theme);
+  draw_notes(canvas.get(4096), panel, g, f, theme);
 }
 
 }  // namespace adl::render

@@ -56,7 +56,8 @@ class Canvas {
 };
 
 struct Theme {
-  ImU32 frame_background, plot_background, axis, grid, text, muted_text, shade, legend_background;
+  ImU32 frame_background, plot_background, axis, grid, text, muted_text, shade, mark,
+      legend_background;
   static Theme light();
 };
 
@@ -85,8 +86,12 @@ struct PanelGeometry {
   Rect outer;    // the panel's cell
   Rect plot;     // the axes box
   AxisMap x, y;
+  Rect legend, notes;  // zero-sized when the panel has none (placed clear of the data)
 };
 PanelGeometry layout_panel(const Panel& panel, const Rect& outer, const Fonts& fonts);
+// Places the legend and the notes for the geometry's plot box (layout_panel does; again
+// after the box is changed).
+void place_legend_and_notes(const Panel& panel, PanelGeometry& geometry, const Fonts& fonts);
 void draw_panel(Canvas& canvas, const Panel& panel, const PanelGeometry& geometry,
                 const Fonts& fonts, const Theme& theme);
 

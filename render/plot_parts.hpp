@@ -25,12 +25,15 @@ void draw_series(Canvas& canvas, const Series& s, const PanelGeometry& g, const 
 // The line (or point) of a series in its legend entry, from `left` over `length` pixels.
 void draw_legend_sample(Canvas& canvas, const Series& s, ImVec2 left, float length,
                         const Fonts& f);
-// Returns the legend's box (zero-sized when there is none).
-Rect draw_legend(Canvas& canvas, const Panel& panel, const Rect& plot, const Fonts& f,
+// Where the legend and the notes go (zero-sized when there are none): the place among the
+// corners and edge middles that covers the least data; the notes stay clear of the legend.
+Rect legend_box(const Panel& panel, const PanelGeometry& g, const Fonts& f);
+Rect notes_box(const Panel& panel, const PanelGeometry& g, const Rect& legend, const Fonts& f);
+// Draw them at g.legend and g.notes.
+void draw_legend(Canvas& canvas, const Panel& panel, const PanelGeometry& g, const Fonts& f,
                  const Theme& theme);
-// Notes go to their corner, or below (above) the legend when the two would overlap.
-void draw_notes(ImDrawList* list, const Panel& panel, const Rect& plot, const Rect& legend,
-                const Fonts& f, const Theme& theme);
+void draw_notes(ImDrawList* list, const Panel& panel, const PanelGeometry& g, const Fonts& f,
+                const Theme& theme);
 // Bands along x over the plot's height (shading), clipped to the plot.
 void draw_bands(Canvas& canvas, const std::vector<Interval>& bands, const AxisMap& x,
                 const Rect& plot, ImU32 color);

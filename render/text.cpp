@@ -62,6 +62,11 @@ std::vector<Run> parse_markup(const std::string& text, bool markup) {
   };
   for (size_t i = 0; i < cs.size(); ++i) {
     const unsigned c = cs[i];
+    if (c == '\\' && i + 1 < cs.size() &&
+        (cs[i + 1] == '_' || cs[i + 1] == '^' || cs[i + 1] == '\\')) {
+      runs.back().chars.push_back(cs[++i]);  // an escaped mark is a plain character
+      continue;
+    }
     if ((c == '_' || c == '^') && i + 1 < cs.size()) {
       const int level = c == '_' ? -1 : 1;
       push(level);
@@ -145,6 +150,15 @@ Fonts load_fonts(ImFontAtlas& atlas, const std::string& font_path, float scale) 
   if (!atlas.Build()) throw std::runtime_error("ImGui could not build the font atlas");
   fonts.sprites.rasterize(atlas);
   return fonts;
+}
+
+std::string escape_markup(const std::string& plain) {
+  std::string out;
+  for (char c : plain) {
+    if (c == '_' || c == '^' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
 }
 
 ImVec2 measure_text(const TextStyle& style, const std::string& text) {

@@ -3,6 +3,7 @@
 // and text with a small markup, drawn through Dear ImGui draw lists:
 //   "v_d", "v_{ion}"   subscript      "m^3", "10^{-3}"   superscript
 //   combining marks (U+0300..U+036F) centred above the previous glyph ("ρ̃", "B̃")
+//   "\_", "\^", "\\"   a plain '_', '^', '\' (names such as B_c, ion_c_prime: escape_markup)
 #include <string>
 
 #include <imgui.h>
@@ -31,6 +32,9 @@ struct TextStyle {
   ImFont* small;        // for sub- and superscripts
   bool markup = true;   // false: '_' and '^' are plain characters (file names, log lines)
 };
+
+// The text with every '_', '^' and '\' escaped, so that markup draws it as it is.
+std::string escape_markup(const std::string& plain);
 
 // Size of the text box (width, line height) as draw_text lays it out.
 ImVec2 measure_text(const TextStyle& style, const std::string& text);

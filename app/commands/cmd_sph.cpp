@@ -95,7 +95,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
   const Profile initial = solver.profile();
   const Diagnostics first = solver.diagnostics();
-  app::ParticleTrails trails;
+  app::IonTracker trails;
   std::vector<std::string> log;
   auto draw = [&] {
     reference->advance_to(solver.time());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/text.hpp"
 #include "solver/core/norms.hpp"
 #include "solver/physics/cloud.hpp"
 #include "solver/physics/layer.hpp"
@@ -85,15 +86,19 @@ std::vector<Panel> profile_panels(const std::vector<ProfileCurve>& curves, const
   vd.legend = render::Corner::TopLeft;
   rho.shaded_label = vd.shaded_label = "";  // one legend entry for the bands is enough
   for (const auto& c : curves) {
-    B.series.push_back(curve_series(c, c.profile->B, &PlotUnits::B, units));
-    rho.series.push_back(curve_series(c, c.profile->rho, &PlotUnits::rho, units));
-    vd.series.push_back(curve_series(c, c.profile->vd, &PlotUnits::vd, units));
+    if (c.panels & kPanelB) B.series.push_back(curve_series(c, c.profile->B, &PlotUnits::B, units));
+    if (c.panels & kPanelRho)
+      rho.series.push_back(curve_series(c, c.profile->rho, &PlotUnits::rho, units));
+    if (c.panels & kPanelVd) vd.series.push_back(curve_series(c, c.profile->vd, &PlotUnits::vd, units));
   }
   // The end state once the flux has gone: the unmagnetised Spitzer sheet, rho~ = sech^2 z~.
-  if (!curves.empty()) {
-    const Profile& last = *curves.front().profile;
+  const ProfileCurve* first_rho = nullptr;
+  for (const auto& c : curves)
+    if (!first_rho && (c.panels & kPanelRho)) first_rho = &c;
+  if (first_rho) {
+    const Profile& last = *first_rho->profile;
     Series spitzer;
-    spitzer.label = units.physical ? "Spitzer sheet" : "Spitzer sech^2 z̃";
+    spitzer.label = "Spitzer sheet";
     spitzer.style = SeriesStyle::Dashed;
     spitzer.color = render::palette::black;
     spitzer.width = 1.3f;
@@ -109,7 +114,7 @@ std::vector<Panel> profile_panels(const std::vector<ProfileCurve>& curves, const
     if (options.log_rho) {
       double lo = INFINITY, hi = 0;
       for (const auto& c : curves)
-        for (size_t i = 0; i < c.profile->size(); ++i)
+        for (size_t i = 0; i < c.profile->size() && (c.panels & kPanelRho); ++i)
           if (c.profile->z[i] <= options.z_max_zinf * z_inf && c.profile->rho[i] > 0)
             lo = std::min(lo, c.profile->rho[i]), hi = std::max(hi, c.profile->rho[i]);
       if (hi > 0) rho.y.min = units.rho(std::max(lo, hi * 1e-8) / 2), rho.y.max = units.rho(hi * 2);
@@ -117,7 +122,7 @@ std::vector<Panel> profile_panels(const std::vector<ProfileCurve>& curves, const
     NormWindow window;
     window.z_max = options.cloud_edge_zinf * z_inf;
     const ErrorNorms e = error_norms(last.z, last.rho, last.z, ref, window);
-    rho.notes = {"vs Spitzer sheet", "L_1 = " + markup_number(e.L1), "L_∞ = " + markup_number(e.Linf)};
+    rho.notes = {"vs Spitzer:", "L_1 = " + markup_number(e.L1), "L_∞ = " + markup_number(e.Linf)};
   }
   return {B, rho, vd};
 }
@@ -128,15 +133,30 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   std::vector<render::HudLine> lines;
   lines.push_back({"t̃", short_number(t_tilde) + "   (" + short_number(t_tilde * u.time / si::yr) + " yr)"});
   lines.push_back({"steps", std::to_string(now.steps)});
-  if (now.dt > 0)
-    lines.push_back({"Δt̃", short_number(now.dt, 3) + "   (" + now.limiter + ")"});
+  // The step and what limited it on rows of their own, there from the first frame: rows stay put.
+  lines.push_back({"Δt̃", now.dt > 0 ? short_number(now.dt, 3) : "–"});
+  lines.push_back({"limited by", now.limiter, true});
+  const bool escapes = std::any_of(now.values.begin(), now.values.end(),
+                                   [](const auto& v) { return v.first == "flux_escaped"; });
   for (const auto& [name, value] : now.values) {
-    lines.push_back({name, short_number(value, 6)});
+    if (escapes && (name == "flux_carried" || name == "flux_escaped")) continue;  // the budget
+    lines.push_back({render::escape_markup(name), short_number(value, 6)});
     const double v0 = first.get(name);
-    if ((name == "flux" || name == "mass" || name == "energy") && v0 != 0)
+    if (name == "flux" && escapes) {
+      // The budget: flux carried by the ions + flux that left with them (by design); the
+      // numerical drift is the flux integral plus the escaped flux against the start.
+      const double carried = now.get("flux_carried"), gone = now.get("flux_escaped");
+      lines.push_back({"flux budget", short_number(carried, 5) + " carried + " +
+                                          short_number(gone, 4) + " escaped", true});
+      if (v0 != 0)
+        lines.push_back({"flux drift (numerical)",
+                         short_number((value + gone - v0 - first.get("flux_escaped")) / std::fabs(v0), 3)});
+    } else if ((name == "flux" || name == "mass" || name == "energy") && v0 != 0) {
       lines.push_back({name + " drift", short_number((value - v0) / std::fabs(v0), 3)});
+    }
   }
-  for (const auto& [name, value] : params.changed()) lines.push_back({"set " + name, value});
+  for (const auto& [name, value] : params.changed())
+    lines.push_back({"set " + render::escape_markup(name), render::escape_markup(value)});
   return lines;
 }
 
@@ -148,10 +168,11 @@ std::string b_error_line(const Profile& now, const Profile& ref, const Params& p
          short_number(n.Linf, 3);
 }
 
-// With the energy equation: the temperature, the isobarically unstable stretches shaded
+// With the energy equation: the temperature, the isobarically unstable stretches marked
 // (Field 1965 criterion evaluated at every point); none without a T_K field.
 std::optional<Panel> temperature_panel(const Profile& now, const std::string& label,
-                                       const PlotUnits& units, const std::vector<Panel>& panels) {
+                                       const PlotUnits& units, const std::vector<Panel>& panels,
+                                       render::Color color) {
   const auto* T = now.field("T_K");
   if (!T || now.size() == 0) return std::nullopt;
   const auto* unstable = now.field("unstable");
@@ -161,8 +182,7 @@ std::optional<Panel> temperature_panel(const Profile& now, const std::string& la
   p.y.title = "T (K)";
   p.x.min = 0;
   p.x.max = panels.empty() ? units.z(now.z.back()) : panels.front().x.max;
-  Series line{label + "  t̃ = " + short_number(now.t_tilde), SeriesStyle::Line,
-              render::palette::vermillion, 2.0f, {}, {}, {}};
+  Series line{label + "  t̃ = " + short_number(now.t_tilde), SeriesStyle::Line, color, 2.0f, {}, {}, {}};
   for (size_t i = 0; i < now.size(); ++i) line.x.push_back(units.z(now.z[i])), line.y.push_back((*T)[i]);
   p.series = {line};
   if (unstable) {
@@ -170,9 +190,9 @@ std::optional<Panel> temperature_panel(const Profile& now, const std::string& la
       if ((*unstable)[i] < 0.5) continue;
       const size_t start = i;
       while (i + 1 < now.size() && (*unstable)[i + 1] > 0.5) ++i;
-      p.shaded.push_back({units.z(now.z[start]), units.z(now.z[i])});
+      p.marked.push_back({units.z(now.z[start]), units.z(now.z[i])});
     }
-    p.shaded_label = "isobarically unstable";
+    p.marked_label = "isobarically unstable";  // its own tint: not the grey "out of cloud"
   }
   return p;
 }
@@ -184,10 +204,10 @@ render::FrameData solver_frame(const std::string& solver, const Params& params,
                                const std::vector<ProfileCurve>& references) {
   const PlotUnits units{physical, u};
   std::vector<ProfileCurve> curves = {
-      {solver + "  t̃ = " + short_number(now.t_tilde), &now, render::palette::blue}};
+      {solver + "  t̃ = " + short_number(now.t_tilde), &now, render::palette::neutral}};
   for (const auto& r : references) curves.push_back(r);
   if (now.t_tilde > 0)
-    curves.push_back({"t̃ = 0", &initial, render::palette::grey, render::SeriesStyle::Dashed, 1.5f});
+    curves.push_back({"t̃ = 0", &initial, render::palette::initial, render::SeriesStyle::Dashed, 1.5f});
   render::FrameData f;
   f.title = "adlayer " + solver + "    t̃ = " + short_number(now.t_tilde) + "   (" +
             short_number(now.t_tilde * u.time / si::yr) + " yr)";

@@ -29,12 +29,16 @@ struct PlotUnits {
 };
 
 // One profile drawn as a line (reference solutions) or as points (particle values).
+// The panels a curve goes to (bits).
+enum ProfilePanel : unsigned { kPanelB = 1, kPanelRho = 2, kPanelVd = 4, kPanelAll = 7 };
+
 struct ProfileCurve {
   std::string label;
   const Profile* profile;
   render::Color color;
   render::SeriesStyle style = render::SeriesStyle::Line;
   float width = 2.0f;
+  unsigned panels = kPanelAll;  // ProfilePanel bits
 };
 
 struct ProfilePanels {
@@ -48,13 +52,16 @@ struct ProfilePanels {
 // shaded), or none; its z range follows the first of panels.
 std::optional<render::Panel> temperature_panel(const Profile& now, const std::string& label,
                                                const PlotUnits& units,
-                                               const std::vector<render::Panel>& panels);
+                                               const std::vector<render::Panel>& panels,
+                                               render::Color color = render::palette::blue);
 std::vector<render::Panel> profile_panels(const std::vector<ProfileCurve>& curves,
                                           const PlotUnits& units, double alpha0,
                                           const ProfilePanels& options = {});
 
 // Heads-up lines of a solver state: time (t~ and years), steps, dt and its limiter,
-// the diagnostics, their drift from the first state, and the changed parameters.
+// the diagnostics (names as they are, not markup), their drift from the first state, the
+// flux budget where flux escapes (carried + escaped, and the numerical drift of the two
+// together), and the changed parameters.
 std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
                                        const Diagnostics& first, const Params& params);
 

@@ -36,7 +36,7 @@ render::FrameData RunPictures::build(Run& run) {
     std::vector<std::string> log;
     for (const auto& e : run.log()) log.push_back(e.text);
     if (log.size() > 8) log.erase(log.begin(), log.end() - 8);
-    if (!trails_) trails_ = std::make_unique<ParticleTrails>();
+    if (!trails_) trails_ = std::make_unique<IonTracker>();
     return sph_frame(*sph_solver, run.params(), run.clock_units(), physical_, refs, run.initial_profile(),
                      run.first_diagnostics(), log, trails_.get());
   }
@@ -46,7 +46,7 @@ render::FrameData RunPictures::build(Run& run) {
   std::vector<ProfileCurve> curves;
   for (size_t i = 0; i < refs.size(); ++i)
     curves.push_back({run.references()[i]->name() + " (reference)", &refs[i],
-                      render::palette::cycle(i + 1), render::SeriesStyle::Line, 1.5f});
+                      render::palette::reference_shade(i), render::SeriesStyle::Line, 1.5f});
   std::vector<std::string> log;
   const auto& entries = run.log();
   for (size_t i = entries.size() > 8 ? entries.size() - 8 : 0; i < entries.size(); ++i) {
@@ -62,7 +62,7 @@ render::FrameData RunPictures::build(Run& run) {
   size_t at = std::min<size_t>(1, f.hud.size());
   for (size_t i = 0; i < refs.size(); ++i)
     f.hud.insert(f.hud.begin() + long(at++), {"B vs " + run.references()[i]->name(),
-                                              b_error_line(now, refs[i], run.params())});
+                                              b_error_line(now, refs[i], run.params()), true});
   return f;
 }
 

@@ -12,7 +12,7 @@
 
 namespace adl::app {
 
-class ParticleTrails;
+class IonTracker;
 
 class RunPictures {
  public:
@@ -41,7 +41,7 @@ class RunPictures {
   render::Layout movie_layout_ = render::Layout::Profiles;
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
-  std::unique_ptr<ParticleTrails> trails_;
+  std::unique_ptr<IonTracker> trails_;  // the SPH frames' ion tracker
 };
 
 }  // namespace adl::app

@@ -1,5 +1,6 @@
 #include "solver/sph/sph_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,9 @@ SolverState SphSolver::snapshot() const {
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
+  std::vector<double> exits;  // the exit velocity and flux of each event
+  for (const auto& e : bared_) exits.insert(exits.end(), {e.v_tilde, e.flux_tilde});
+  st.arrays.emplace_back("bared_events_exit", exits);
   energy_->save(n_, st);  // energy equation: u, its rate, the boundary's force accelerations
   st.scalars = {{"t_code", t_},
                 {"dt_prev", dt_prev_},
@@ -104,6 +108,14 @@ void SphSolver::restore(const SolverState& st) {
     if (!is_integer_in(bared[k + 1], 0, kMaxRestoredCount) || !is_integer_in(bared[k + 2], -1, kMaxId))
       st.refuse("bared_events", "event " + std::to_string(k / 4) + " has a step or id that is not a whole number in range");
     bared_events.push_back({bared[k], long(bared[k + 1]), long(bared[k + 2]), bared[k + 3]});
+  }
+  // Snapshots made before the exit velocity was kept have no bared_events_exit: zeros.
+  const bool has_exits = std::any_of(st.arrays.begin(), st.arrays.end(),
+                                     [](const auto& a) { return a.first == "bared_events_exit"; });
+  if (has_exits) {
+    const auto& exits = st.finite_array("bared_events_exit", 2 * bared_events.size());
+    for (size_t k = 0; k < bared_events.size(); ++k)
+      bared_events[k].v_tilde = exits[2 * k], bared_events[k].flux_tilde = exits[2 * k + 1];
   }
   const double t = st.real("t_code", 0.0, kMaxRestoredTime);
   const double dt_prev = st.real("dt_prev", 0.0, kMaxRestoredTime);

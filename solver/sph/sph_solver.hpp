@@ -84,11 +84,15 @@ struct StepTooLong : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An ion leaving the layer: when, which, where, with the velocity it had (eq. 26) and the
+// flux it took (tilde units: B~ z~).
 struct BaredEvent {
   double t_tilde;
   long step;
   long id;
   double z_tilde;
+  double v_tilde = 0.0;
+  double flux_tilde = 0.0;
 };
 
 class SphSolver final : public Solver {

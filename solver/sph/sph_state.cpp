@@ -49,7 +49,10 @@ void SphSolver::compute_ion_state() {
   const EdgeEvents ev =
       classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, cfg_.edge_ions_escape, i_.flag);
   for (size_t k : ev.bared) {
-    bared_.push_back({time(), steps_, i_.id[k], i_.z[k] * cfg_.code.length / cfg_.tilde.length});
+    const double to_z = cfg_.code.length / cfg_.tilde.length;
+    const double to_v = to_z / to_tilde_time_;  // code velocity -> z~ per t~
+    const double to_flux = cfg_.code.B * cfg_.code.length / (cfg_.tilde.B * cfg_.tilde.length);
+    bared_.push_back({time(), steps_, i_.id[k], i_.z[k] * to_z, i_.v[k] * to_v, i_.flux[k] * to_flux});
     escaped_flux_ += i_.flux[k];
     ++escaped_;
   }
