@@ -72,6 +72,10 @@ void add_picture_options(CLI::App& app, RenderOptions& r) {
       ->capture_default_str()->group(g);
   app.add_option("--frame-every", r.frame_every, "a frame every K steps instead of per output time "
                  "(sph only)")->type_name("K")->check(whole_in(1, 1000000000))->group(g);
+  app.add_option("--follow", r.follow_ion, "follow ion ID (sph only): ringed and labelled on "
+                 "every frame, its state changes printed, its history (z, B, v_d, h, state per "
+                 "step) written to follow_ion_ID.csv (docs/ion-escape.md)")
+      ->type_name("ID")->check(whole_in(0, 1000000000))->group(g);
 }
 
 void add_frame_options(CLI::App& app, RenderOptions& r) {

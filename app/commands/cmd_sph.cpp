@@ -96,6 +96,21 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   const Profile initial = solver.profile();
   const Diagnostics first = solver.diagnostics();
   app::IonTracker trails;
+  const long follow = o.render.follow_ion;
+  if (follow >= 0) {
+    bool known = false;
+    for (long id : solver.ions().id) known = known || id == follow;
+    if (!known)
+      throw app::UsageError("--follow: no ion has id " + std::to_string(follow) + " (ids 0 to " +
+                            std::to_string(solver.ions().size() - 1) + ")");
+    trails.follow(follow);
+  }
+  auto follow_sample = [&] {  // the followed ion, every step: its state changes printed
+    if (follow < 0) return;
+    trails.sample(solver);
+    for (const auto& m : trails.take_messages()) std::printf("sph: %s\n", m.c_str());
+  };
+  follow_sample();
   std::vector<std::string> log;
   auto draw = [&] {
     reference->advance_to(solver.time());
@@ -109,6 +124,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   const bool step_frames = pictures.wanted() && o.render.frame_every > 0;
   solver.set_progress_hook([&](double now) {
     bar.update(now);
+    follow_sample();
     if (step_frames && ++steps_seen % o.render.frame_every == 0) draw();
   });
   std::vector<Row> rows;
@@ -151,6 +167,12 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
                   d.get("B_c"), d.get("bared_events"));
     log.push_back(line);
     if (pictures.wanted() && o.render.frame_every == 0) draw();
+  }
+  if (follow >= 0) {
+    const std::string path = o.out_dir + "/follow_ion_" + std::to_string(follow) + ".csv";
+    trails.write_history(path);
+    std::printf("sph: wrote the history of ion %ld (%zu samples) to %s\n", follow,
+                trails.history().size(), path.c_str());
   }
   write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
   write_summary_h5(h5, rows, u, o.params.real("sound_speed"));

@@ -22,6 +22,8 @@ int run_profile_command(const ProfileCommand& c, RunOptions& o, const std::strin
   if (o.render.frame_every > 0)
     throw UsageError("--frame-every: " + c.solver +
                      " draws one frame per output time (--times); the step-based option is for sph");
+  if (o.render.follow_ion >= 0)
+    throw UsageError("--follow: " + c.solver + " has no particles; ions are followed in sph");
   prepare_out_dir(o.out_dir);
   const TildeUnits u = o.params.tilde_units();
   const std::unique_ptr<Solver> solver = make_solver(c.solver, o.params);

@@ -1,6 +1,6 @@
 #pragma once
 // What a run command draws and where (--frames, --png, --movie, --layout, --size, --units,
-// --frame-every, --fps; parsed by app/cli.cpp).
+// --frame-every, --fps, --follow; parsed by app/cli.cpp).
 #include <string>
 
 namespace adl::app {
@@ -13,6 +13,7 @@ struct RenderOptions {
   bool physical_units = false;  // --units physical: AU, kg/m^3, nT, km/s
   long frame_every = 0;         // steps between frames; 0: one frame per output time
   int fps = 10;                 // movie frames per second
+  long follow_ion = -1;         // --follow ID (sph): ringed on every frame, history written
   bool wanted() const { return !frames_dir.empty() || !png_path.empty() || !movie_path.empty(); }
 };
 

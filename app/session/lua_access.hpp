@@ -128,6 +128,8 @@ struct LuaSession::Access {
   static int paper_figure(lua_State* L);
   static int movie_frame(lua_State* L);
   static int movie_stop(lua_State* L);
+  static int follow(lua_State* L);          // lua_api_follow.cpp
+  static int follow_history(lua_State* L);  // lua_api_follow.cpp
   static int log(lua_State* L);
   static int history(lua_State* L);
   static int console(lua_State* L);

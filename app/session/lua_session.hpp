@@ -73,6 +73,7 @@ class LuaSession {
   bool console_requested_ = false;
   RunPictures pictures_;
   int movie_callback_ = -1;  // the callback of movie_start's frame interval, or -1
+  int follow_callback_ = -1;  // follow()'s sampling callback, or -1
   bool sandbox_ = false;
   double t_max_ = 1e300;
   std::vector<std::string> locked_;

@@ -28,6 +28,11 @@ render::Renderer& RunPictures::renderer() {
   return *renderer_;
 }
 
+IonTracker& RunPictures::tracker() {
+  if (!trails_) trails_ = std::make_unique<IonTracker>();
+  return *trails_;
+}
+
 render::FrameData RunPictures::build(Run& run) {
   Solver& s = run.solver();
   if (const auto* sph_solver = dynamic_cast<const sph::SphSolver*>(&s)) {
@@ -36,9 +41,10 @@ render::FrameData RunPictures::build(Run& run) {
     std::vector<std::string> log;
     for (const auto& e : run.log()) log.push_back(e.text);
     if (log.size() > 8) log.erase(log.begin(), log.end() - 8);
-    if (!trails_) trails_ = std::make_unique<IonTracker>();
-    return sph_frame(*sph_solver, run.params(), run.clock_units(), physical_, refs, run.initial_profile(),
-                     run.first_diagnostics(), log, trails_.get());
+    render::FrameData f = sph_frame(*sph_solver, run.params(), run.clock_units(), physical_, refs,
+                                    run.initial_profile(), run.first_diagnostics(), log, &tracker());
+    for (const auto& m : tracker().take_messages()) run.note(m);
+    return f;
   }
   const Profile now = s.profile();
   std::vector<Profile> refs;

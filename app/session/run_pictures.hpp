@@ -33,6 +33,9 @@ class RunPictures {
   // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
   // view shows it too).
   render::FrameData build(Run& run);
+  // The SPH frames' ion tracker (trails, escaped ions, the followed ion); its state-change
+  // messages go to the run's log as frames are built.
+  IonTracker& tracker();
 
  private:
   render::Renderer& renderer();
