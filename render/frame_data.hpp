@@ -33,6 +33,7 @@ constexpr Color yellow{240, 228, 66, 255};
 Color cycle(size_t i);
 // What each colour means, the same in the strip, the panels and the window.
 constexpr Color ion = vermillion;           // ions (particles and their profiles)
+constexpr Color ion_light = {240, 170, 130, 255};  // ions at an earlier time (light tint)
 constexpr Color neutral = blue;             // neutrals
 constexpr Color ion_bared = yellow;         // a bared ion (disc with a black rim)
 constexpr Color ion_escaped = purple;       // an escaped ion (diamond with a black rim)

@@ -112,10 +112,11 @@ render::FrameData paper_fig3(const Profile& sph0, const Profile& sph1, const Pro
     return s;
   };
   const std::string t1 = short_number(sph1.t_tilde * params.tilde_units().time / si::yr, 3) + " yr";
-  p.series = {series(fd0, render::SeriesStyle::Line, render::palette::grey, "fd  t = 0"),
-              series(fd1, render::SeriesStyle::Dashed, render::palette::black, "fd  t = " + t1),
-              series(sph0, render::SeriesStyle::Points, render::palette::blue, "sph  t = 0"),
-              series(sph1, render::SeriesStyle::Points, render::palette::vermillion, "sph  t = " + t1)};
+  // One palette: sph ions in the ions' colour (t = 0 its light tint), fd as neutral lines.
+  p.series = {series(fd0, render::SeriesStyle::Line, render::palette::initial, "fd  t = 0"),
+              series(fd1, render::SeriesStyle::Dashed, render::palette::reference, "fd  t = " + t1),
+              series(sph0, render::SeriesStyle::Points, render::palette::ion_light, "sph  t = 0"),
+              series(sph1, render::SeriesStyle::Points, render::palette::ion, "sph  t = " + t1)};
   p.notes = {"B vs fd at t = " + t1 + ":", b_error_line(sph1, fd1, params)};
   double top = 0.0;
   for (const auto& sr : p.series)

@@ -9,6 +9,7 @@
 
 #include "app/sweep/sweep_run.hpp"
 #include "render/frame.hpp"
+#include "render/text.hpp"
 #include "render/output.hpp"
 #include "solver/core/params.hpp"
 #include "solver/io/atomic_file.hpp"
@@ -49,12 +50,9 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-// A name as drawn: the renderer reads '_' as a subscript mark, so it is drawn as a space.
-std::string drawn(std::string name) {
-  for (char& c : name)
-    if (c == '_') c = ' ';
-  return name;
-}
+// A name as drawn: as it is written (B_c, ion_c_prime), its '_' escaped from the
+// renderer's subscript markup.
+std::string drawn(const std::string& name) { return render::escape_markup(name); }
 
 double number_or_nan(const std::string& s) {
   double v = 0;
