@@ -30,6 +30,7 @@ adl_add_tests(sph2d "adl_sph2d;adl_sph;adl_linear")  # the 2D layer against 1D a
 adl_add_tests(linear adl_linear)
 adl_add_tests(render "adl_core;adl_render")
 target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
+target_link_libraries(test_render_escape PRIVATE adl_pictures)  # app/pictures/ (the ion tracker)
 adl_add_tests(app adl_solver)
 # Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
 target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)

@@ -86,7 +86,7 @@ TEST(RenderFrames, ProfilePanelsShowBRhoAndDriftWithTheSpitzerLine) {
   ASSERT_EQ(panels.size(), 3u);
   EXPECT_EQ(panels[0].y.title, "B̃");
   EXPECT_TRUE(panels[1].y.log);
-  EXPECT_EQ(panels[1].series.back().label, "Spitzer sech^2 z̃");
+  EXPECT_EQ(panels[1].series.back().label, "Spitzer sheet");
   EXPECT_EQ(panels[2].series.at(0).y, profiles[0].vd);
   // The initial state (rho~ = sech^2(z/2)/2) is far from the Spitzer sheet: L1 > 0.
   ASSERT_EQ(panels[1].notes.size(), 3u);
@@ -131,30 +131,10 @@ TEST(RenderFrames, HudLinesCarryTimeDriftAndChangedParameters) {
   };
   EXPECT_NE(value_of("t̃").find(" yr)"), std::string::npos);
   EXPECT_EQ(value_of("steps"), "42");
-  EXPECT_NE(value_of("Δt̃").find("fd_dt_max"), std::string::npos);
+  EXPECT_EQ(value_of("Δt̃"), "0.01");
+  EXPECT_EQ(value_of("limited by"), "fd_dt_max");
   EXPECT_EQ(value_of("flux drift"), "1e-09");
   EXPECT_EQ(value_of("set alpha0"), "2");
-}
-
-TEST(RenderFrames, TrailsFollowFlaggedParticlesOnly) {
-  ParticleTrails trails(3);
-  render::ParticleRow row{"ions", render::palette::vermillion, {}, {}, {}};
-  for (int frame = 0; frame < 5; ++frame) {
-    row.z = {0.1 * frame, 1.0 + frame, -2.0};
-    row.flags = {0, frame >= 3 ? uint8_t(render::kParticleEscaped) : uint8_t(0), render::kParticleBoundary};
-    trails.update(row);
-  }
-  ASSERT_EQ(row.trails.size(), 3u);
-  EXPECT_TRUE(row.trails[0].empty());  // not flagged
-  EXPECT_TRUE(row.trails[2].empty());  // boundary is not a trail flag
-  // The last 3 positions before this frame, oldest first (the history runs before the flag).
-  EXPECT_EQ(row.trails[1], (std::vector<double>{2.0, 3.0, 4.0}));
-  // Another particle count starts afresh.
-  row.z = {1.0};
-  row.flags = {render::kParticleBared};
-  trails.update(row);
-  ASSERT_EQ(row.trails.size(), 1u);
-  EXPECT_TRUE(row.trails[0].empty());
 }
 
 TEST(RenderFrames, PictureOutputWritesFramesAndTheLastPng) {
