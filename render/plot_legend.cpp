@@ -71,7 +71,23 @@ Rect place(const Panel& panel, const PanelGeometry& g, Corner preferred, ImVec2 
     if (n < best_n) best = r, best_n = n;
     if (n == 0) break;
   }
-  if (best_n == size_t(-1)) best = candidate_boxes(g.plot, preferred, box, inset).front();
+  if (best_n != size_t(-1)) return best;
+  // No place clear of `avoid`: beside, below or above it, the first that fits the plot, else
+  // the candidate overlapping it least.
+  const float gap = 0.5f * inset;
+  const Rect around[] = {
+      {avoid.x0 - gap - box.x, avoid.y0, avoid.x0 - gap, avoid.y0 + box.y},
+      {avoid.x1 - box.x, avoid.y1 + gap, avoid.x1, avoid.y1 + gap + box.y},
+      {avoid.x1 - box.x, avoid.y0 - gap - box.y, avoid.x1, avoid.y0 - gap}};
+  for (const Rect& r : around)
+    if (r.x0 >= g.plot.x0 && r.x1 <= g.plot.x1 && r.y0 >= g.plot.y0 && r.y1 <= g.plot.y1) return r;
+  float least = INFINITY;
+  for (const Rect& r : candidate_boxes(g.plot, preferred, box, inset)) {
+    const float w = std::min(r.x1, avoid.x1) - std::max(r.x0, avoid.x0);
+    const float h = std::min(r.y1, avoid.y1) - std::max(r.y0, avoid.y0);
+    const float area = std::max(0.0f, w) * std::max(0.0f, h);
+    if (area < least) least = area, best = r;
+  }
   return best;
 }
 

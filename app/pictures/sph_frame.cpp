@@ -169,10 +169,11 @@ render::FrameData sph_frame(const sph::SphSolver& s, const Params& params, const
     for (size_t k = 0; k < it.id.size(); ++k) {
       if (it.id[k] != t.followed()) continue;
       const double z = units.z(std::fabs(it.z[k]));
-      const double ys[] = {units.B(it.B[k]), units.rho(it.rho[k]), units.vd(it.vd[k])};
+      const double side = it.z[k] < 0 ? -1.0 : 1.0;  // B and rho are even in z, v_d odd
+      const double ys[] = {units.B(it.B[k]), units.rho(it.rho[k]), units.vd(side * it.vd[k])};
       for (int p = 0; p < 3; ++p) {
         render::Series mark;
-        mark.label = "ion " + std::to_string(t.followed()) + (p == 1 ? " (ρ̃ at it)" : "");
+        mark.label = "ion " + std::to_string(t.followed());
         mark.style = render::SeriesStyle::Points;
         mark.color = p == 1 ? render::palette::neutral : ion;
         mark.width = 4.0f;

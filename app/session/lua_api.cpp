@@ -336,9 +336,10 @@ const std::vector<ApiFunction>& api_functions() {
        "the paper's Fig. n (1, 2 or 3) from the current parameters", A::paper_figure},
       {"movie_stop", "movie_stop()",
        "finish the movie; returns the number of frames", A::movie_stop},
-      {"follow", "follow(id [, every])",
-       "follow ion id of the sph run: ringed and labelled on every frame, sampled every "
-       "`every` of t~ (default 0.005) and at each frame, state changes printed; follow(-1) stops",
+      {"follow", "follow(id | 'outermost' [, every])",
+       "follow an ion of the sph run: ringed and labelled on every frame, sampled every "
+       "`every` of t~ (default 0.005) and at each frame, state changes printed; returns its "
+       "id; follow(-1) stops",
        A::follow},
       {"follow_history", "follow_history([path])",
        "the followed ion's samples {t, z, B, vd, h, state} (tilde units); with path also "

@@ -22,9 +22,19 @@ const sph::SphSolver& sph_of(Run& run, const char* fn) {
 int LuaSession::Access::follow(lua_State* L) {
   return guarded(L, [&] {
     LuaSession& s = self(L);
-    if (lua_type(L, 1) != LUA_TNUMBER || !lua_isinteger(L, 1) || lua_tointeger(L, 1) < -1)
-      throw ScriptError("follow: argument 1 must be an ion id (a whole number >= 0; -1 stops)");
-    const long id = long(lua_tointeger(L, 1));
+    long id = -1;
+    if (lua_type(L, 1) == LUA_TSTRING && std::string(lua_tostring(L, 1)) == "outermost") {
+      // the cloud ion farthest out on the z < 0 side: the first to leave
+      const sph::ParticleTable t = sph_of(s.run(), "follow").ion_table();
+      double z_min = 0;
+      for (size_t k = 0; k < t.z.size(); ++k)
+        if (t.flag[k] == int(sph::Flag::Cloud) && t.z[k] < z_min) z_min = t.z[k], id = t.id[k];
+    } else if (lua_type(L, 1) == LUA_TNUMBER && lua_isinteger(L, 1) && lua_tointeger(L, 1) >= -1) {
+      id = long(lua_tointeger(L, 1));
+    } else {
+      throw ScriptError("follow: argument 1 must be an ion id (a whole number >= 0; -1 stops) "
+                        "or 'outermost'");
+    }
     const double every = lua_isnoneornil(L, 2) ? 0.005 : time_arg(L, 2, "follow", "every");
     if (s.follow_callback_ >= 0) s.run().cancel(s.follow_callback_), s.follow_callback_ = -1;
     IonTracker& tracker = s.pictures_.tracker();
@@ -54,7 +64,8 @@ int LuaSession::Access::follow(lua_State* L) {
     };
     sample();
     s.follow_callback_ = s.run().every(every, sample);
-    return 0;
+    lua_pushinteger(L, id);
+    return 1;
   });
 }
 
