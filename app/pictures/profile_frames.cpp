@@ -135,7 +135,7 @@ std::vector<render::HudLine> hud_lines(double t_tilde, const Diagnostics& now,
   lines.push_back({"steps", std::to_string(now.steps)});
   // The step and what limited it on rows of their own, there from the first frame: rows stay put.
   lines.push_back({"Δt̃", now.dt > 0 ? short_number(now.dt, 3) : "–"});
-  lines.push_back({"limited by", now.limiter, true});
+  lines.push_back({"limited by", render::escape_markup(now.limiter), true});  // a name, as written
   const bool escapes = std::any_of(now.values.begin(), now.values.end(),
                                    [](const auto& v) { return v.first == "flux_escaped"; });
   for (const auto& [name, value] : now.values) {

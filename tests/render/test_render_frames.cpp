@@ -132,7 +132,7 @@ TEST(RenderFrames, HudLinesCarryTimeDriftAndChangedParameters) {
   EXPECT_NE(value_of("t̃").find(" yr)"), std::string::npos);
   EXPECT_EQ(value_of("steps"), "42");
   EXPECT_EQ(value_of("Δt̃"), "0.01");
-  EXPECT_EQ(value_of("limited by"), "fd_dt_max");
+  EXPECT_EQ(value_of("limited by"), "fd\\_dt\\_max");  // a name: drawn as written
   EXPECT_EQ(value_of("flux drift"), "1e-09");
   EXPECT_EQ(value_of("set alpha0"), "2");
 }
