@@ -34,7 +34,7 @@ struct FollowSample {
 
 class IonTracker {
  public:
-  explicit IonTracker(size_t trail_length = 10);
+  explicit IonTracker(size_t trail_length = 6);
 
   // Follow the ion with this id (-1: none); its history starts afresh.
   void follow(long id);
