@@ -12,7 +12,7 @@
 
 namespace adl::app {
 
-class ParticleTrails;
+class IonTracker;
 
 class RunPictures {
  public:
@@ -33,6 +33,9 @@ class RunPictures {
   // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
   // view shows it too).
   render::FrameData build(Run& run);
+  // The SPH frames' ion tracker (trails, escaped ions, the followed ion); its state-change
+  // messages go to the run's log as frames are built.
+  IonTracker& tracker();
 
  private:
   render::Renderer& renderer();
@@ -41,7 +44,7 @@ class RunPictures {
   render::Layout movie_layout_ = render::Layout::Profiles;
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
-  std::unique_ptr<ParticleTrails> trails_;
+  std::unique_ptr<IonTracker> trails_;  // the SPH frames' ion tracker
 };
 
 }  // namespace adl::app
