@@ -96,7 +96,22 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   const std::unique_ptr<Solver> reference = app::make_solver("fd", o.params);
   const Profile initial = solver.profile();
   const Diagnostics first = solver.diagnostics();
-  app::ParticleTrails trails;
+  app::IonTracker trails;
+  const long follow = o.render.follow_ion;
+  if (follow >= 0) {
+    bool known = false;
+    for (long id : solver.ions().id) known = known || id == follow;
+    if (!known)
+      throw app::UsageError("--follow: no ion has id " + std::to_string(follow) + " (ids 0 to " +
+                            std::to_string(solver.ions().size() - 1) + ")");
+    trails.follow(follow);
+  }
+  auto follow_sample = [&] {  // the followed ion, every step: its state changes printed
+    if (follow < 0) return;
+    trails.sample(solver);
+    for (const auto& m : trails.take_messages()) std::printf("sph: %s\n", m.c_str());
+  };
+  follow_sample();
   std::vector<std::string> log;
   auto frame = [&] {
     reference->advance_to(solver.time());
@@ -110,6 +125,7 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
   const bool step_frames = pictures.wanted() && o.render.frame_every > 0;
   solver.set_progress_hook([&](double now) {
     bar.update(now);
+    follow_sample();
     if (step_frames && ++steps_seen % o.render.frame_every == 0) pictures.add(frame(), now);
   });
   std::vector<Row> rows;
@@ -151,6 +167,12 @@ int run_sph(app::RunOptions& o, const std::string& command_line) {
     std::snprintf(line, sizeof line, "t~ = %g: %ld steps, B_c~ = %.5f, bared %g", t, d.steps,
                   d.get("B_c"), d.get("bared_events"));
     log.push_back(line);
+  }
+  if (follow >= 0) {
+    const std::string path = o.out_dir + "/follow_ion_" + std::to_string(follow) + ".csv";
+    trails.write_history(path);
+    std::printf("sph: wrote the history of ion %ld (%zu samples) to %s\n", follow,
+                trails.history().size(), path.c_str());
   }
   write_summary_csv(o.out_dir + "/sph_summary.csv", rows);
   write_summary_h5(h5, rows, u, o.params.real("sound_speed"));

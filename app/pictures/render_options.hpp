@@ -1,6 +1,6 @@
 #pragma once
 // What a run command draws and where (--frames, --png, --movie, --layout, --size, --units,
-// --frame-dt, --frame-count, --frame-every, --fps; parsed by app/cli.cpp).
+// --frame-dt, --frame-count, --frame-every, --fps, --follow; parsed by app/cli.cpp).
 #include <string>
 
 namespace adl::app {
@@ -19,6 +19,7 @@ struct RenderOptions {
   long frame_every = 0;         // steps between frames (sph; not evenly spaced in t~)
   int fps = 25;                 // movie frames per second
   static constexpr double kDefaultMovieSeconds = 5;
+  long follow_ion = -1;         // --follow ID (sph): ringed on every frame, history written
   bool wanted() const { return !frames_dir.empty() || !png_path.empty() || !movie_path.empty(); }
   bool animated() const { return !frames_dir.empty() || !movie_path.empty(); }
 };
