@@ -81,7 +81,8 @@ GridSolver::GridSolver(const GridConfig& cfg) : cfg_(cfg), n_(size_t(std::max(cf
   for (size_t i = 1; i < n_; ++i) vol_[i] = 0.5 * (ds_[i - 1] + ds_[i]);
   for (size_t i = 0; i < n_; ++i) s_face_[i] = s_[i] + 0.5 * ds_[i];
 
-  // Edge node: initial state held (Truncated) or B = rho = P = 0 (Surface).
+  // Edge node: initial state held (Truncated; Closed holds its total pressure only, the
+  // weight of the envelope 1 - s_edge^2 of eq. 11) or B = rho = P = 0 (Surface).
   rho_edge_ = q_edge / zinf;
   B_edge_ = std::sqrt(cfg_.alpha0 * rho_edge_);
   P_edge_ = q_edge;
@@ -143,12 +144,15 @@ bool GridSolver::residual(const std::vector<double>& u, std::vector<double>& R) 
     Q_w_[i] = rho_w_[i] * (cfg_.viscosity * compression * compression - cfg_.viscosity_linear * dv);
   }
   double F_left = 0.0;  // mid-plane: no flux (symmetry)
+  const bool closed = cfg_.edge == GridEdge::Closed;
   for (size_t i = 0; i < n; ++i) {
     const bool inner = i + 1 < n;
     const double B_right = inner ? B_w_[i + 1] : B_edge_;
     const double K_right = inner ? K_w_[i + 1] : K_edge_;
-    // Flux transport, eq. (10): F = K dB/ds at the faces, K averaged (as in FdSolver).
-    const double F_right = 0.5 * (K_w_[i] + K_right) * (B_right - B_w_[i]) / ds_[i];
+    // Flux transport, eq. (10): F = K dB/ds at the faces, K averaged (as in FdSolver);
+    // the closed edge passes none (dB/ds = 0 beyond the last node)
+    const double F_right =
+        inner || !closed ? 0.5 * (K_w_[i] + K_right) * (B_right - B_w_[i]) / ds_[i] : 0.0;
     R[2 * i] = c0_ * u[2 * i] - rhs_phi_[i] - dt_ * (F_right - F_left) / vol_[i];
     F_left = F_right;
     // Momentum of face i, eq. (13), in dynamical units.
@@ -343,9 +347,10 @@ Profile GridSolver::profile() const {
     p.v[i] = v_in + f * (v_[i] - v_in);
   }
   // v_d = -(1/D) dB^2/ds, eq. (19): centred difference on the (non-uniform) nodes, the
-  // edge node as the outer neighbour of the last one.
+  // edge node as the outer neighbour of the last one (closed: the last node's own field).
+  const double B_beyond = cfg_.edge == GridEdge::Closed ? p.B[n - 1] : B_edge_;
   for (size_t i = 1; i < n; ++i) {
-    const double B_out = i + 1 < n ? p.B[i + 1] : B_edge_;
+    const double B_out = i + 1 < n ? p.B[i + 1] : B_beyond;
     const double s_out = i + 1 < n ? s_[i + 1] : s_[i] + ds_[i];
     const double dB2 = B_out * B_out - p.B[i - 1] * p.B[i - 1];
     p.vd[i] = -dB2 / (s_out - s_[i - 1]) / layer::drift_denominator(p.rho[i], cfg_.eps);
@@ -394,7 +399,7 @@ SolverState GridSolver::snapshot() const {
                 {"last_iterations", double(last_iterations_)},
                 {"history_valid", history_valid_ ? 1.0 : 0.0},
                 {"points", double(n_)},
-                {"edge", cfg_.edge == GridEdge::Truncated ? 1.0 : 0.0},
+                {"edge", double(int(cfg_.edge))},  // 0 surface, 1 truncated, 2 closed
                 {"alpha0", cfg_.alpha0},
                 {"zmax_zinf", cfg_.zmax_zinf},
                 {"edge_zinf", cfg_.edge_zinf},
@@ -414,10 +419,9 @@ void GridSolver::restore(const SolverState& st) {
     throw std::runtime_error("grid snapshot has " + std::to_string(st.scalar("points")) +
                              " points but the solver has " + std::to_string(n_) +
                              " (set grid_points to match)");
-  const bool truncated = st.scalar("edge") != 0.0;
-  if (truncated != (cfg_.edge == GridEdge::Truncated) || st.scalar("alpha0") != cfg_.alpha0 ||
-      (truncated ? st.scalar("edge_zinf") != cfg_.edge_zinf
-                 : st.scalar("zmax_zinf") != cfg_.zmax_zinf))
+  const bool cut = cfg_.edge != GridEdge::Surface;
+  if (st.scalar("edge") != double(int(cfg_.edge)) || st.scalar("alpha0") != cfg_.alpha0 ||
+      (cut ? st.scalar("edge_zinf") != cfg_.edge_zinf : st.scalar("zmax_zinf") != cfg_.zmax_zinf))
     throw std::runtime_error(
         "grid snapshot was made with another alpha0, grid_edge, grid_zmax or grid_edge_zinf");
   const char* names[] = {"z", "v", "phi", "z_prev", "v_prev", "phi_prev", "z_initial"};

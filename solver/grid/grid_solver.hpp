@@ -14,9 +14,11 @@
 // for (z, v, Phi) all implicit; Newton with a colour-grouped finite-difference Jacobian
 // (band half-width 3) and a banded LU. Q is an artificial viscosity (quadratic in
 // compression, optional linear term) that vanishes as the grid is refined.
-// Outer edges: Surface (B = 0, P = 0 at s = 1 as in the quasi-static solver) or
+// Outer edges: Surface (B = 0, P = 0 at s = 1 as in the quasi-static solver),
 // Truncated (node at the mass coordinate of z0 = edge_zinf z_inf holding the initial
-// rho, B and total pressure).
+// rho, B and total pressure: flux leaves through it) or Closed (the same cut, a free
+// surface held by the envelope's weight P = 1 - s_edge^2, eq. 11, with no flux through it:
+// dB/ds = 0 there, so v_d = 0, eq. 19, and the field beyond is the cloud's edge field).
 #include <string>
 #include <vector>
 
@@ -26,7 +28,7 @@
 
 namespace adl {
 
-enum class GridEdge { Surface, Truncated };
+enum class GridEdge { Surface, Truncated, Closed };
 
 struct GridConfig {
   double alpha0 = 1.0;
@@ -34,7 +36,7 @@ struct GridConfig {
   int points = 2000;            // nodes from the mid-plane to the edge
   GridEdge edge = GridEdge::Surface;
   double zmax_zinf = 11.0;      // Surface: outermost node, initial z / z_inf
-  double edge_zinf = 4.5;       // Truncated: the cut, initial z / z_inf
+  double edge_zinf = 4.5;       // Truncated, Closed: the cut, initial z / z_inf
   double dt_max = 0.005;        // largest step, t~
   double viscosity = 1.0;       // quadratic artificial viscosity Q = c rho dv^2 (compression)
   double viscosity_linear = 0.0;  // linear (bulk) artificial viscosity Q = -c rho a dv
@@ -58,7 +60,7 @@ class GridSolver final : public Solver {
   // Mid-run changes: the parameters whose mid-run column lists this solver.
   void update_parameters(const Params& params, const std::vector<std::string>& names) override;
 
-  // Half-layer flux int_0 B dz = sum Phi_i vol_i.
+  // Half-layer flux int_0 B dz = sum Phi_i vol_i (Closed: constant to round-off).
   double flux() const;
   // Total energy of the half layer per unit area, in units of a^2 sigma_inf (dynamical
   // units): sum over faces of m v^2/2 + 2 s z m (gravity), over nodes of

@@ -12,15 +12,18 @@ std::vector<ParamSpec> grid_param_specs() {
        "grid nodes of the dynamic grid solver from the mid-plane to the outer edge", "grid"},
       choice_spec<GridEdge>(
           "grid_edge", GridEdge::Surface,
-          {{GridEdge::Surface, "surface"}, {GridEdge::Truncated, "truncated"}},
+          {{GridEdge::Surface, "surface"}, {GridEdge::Truncated, "truncated"}, {GridEdge::Closed, "closed"}},
           "outer edge of the dynamic grid: surface = full layer to sigma~ = 1 with zero total "
-          "pressure; truncated = cut at grid_edge_zinf with the initial total pressure held",
+          "pressure; truncated = cut at grid_edge_zinf with the initial rho, B and total pressure "
+          "held (flux leaves through it); closed = the same cut as a free surface held by the "
+          "envelope's weight 1 - sigma~^2 with no flux through it (dB/dsigma = 0: the envelope "
+          "expands)",
           "grid"),
       {"grid_zmax", "z_inf", K::Real, 11.0, 4.0, 30.0,
        "outermost node (initial z / z_inf) of the surface edge; the last cell reaches sigma~ = 1",
        "grid"},
       {"grid_edge_zinf", "z_inf", K::Real, 4.5, 0.5, 30.0,
-       "truncated edge: initial z / z_inf of the mass coordinate where the layer is cut", "grid"},
+       "truncated and closed edges: initial z / z_inf of the mass coordinate where the layer is cut", "grid"},
       ParamSpec{"grid_dt_max", "t~", K::Real, 0.005, 1e-6, 1.0,
                 "largest time step of the dynamic grid solver (BDF2), in tilde time units", "grid"}
           .mid_run_in({"grid"}),

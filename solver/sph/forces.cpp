@@ -41,6 +41,22 @@ double pressure_acceleration(const std::vector<double>& z, const std::vector<dou
   return vsig;
 }
 
+void correct_pressure_of(const std::vector<size_t>& particles, const std::vector<double>& z,
+                         const std::vector<double>& m, const std::vector<double>& h,
+                         const std::vector<double>& rho, double a,
+                         const std::vector<double>& p_over_rho2, std::vector<double>& acc) {
+  const double a2 = a * a;
+  for (size_t k : particles) {
+    const double excess = p_over_rho2[k] - a2 / rho[k];
+    for (size_t i = 0; i < z.size(); ++i) {
+      if (std::find(particles.begin(), particles.end(), i) != particles.end()) continue;
+      const double dz = z[i] - z[k];
+      if (std::abs(dz) >= kKernelSupport * std::max(h[i], h[k])) continue;
+      acc[i] -= m[k] * excess * kernel_gradient_sym(dz, h[i], h[k]);
+    }
+  }
+}
+
 void layer_gravity(const std::vector<double>& z, const std::vector<double>& m, double G,
                    std::vector<double>& acc, std::vector<double>& sigma) {
   const size_t n = z.size();

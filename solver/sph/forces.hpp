@@ -23,6 +23,15 @@ double pressure_acceleration(const std::vector<double>& z, const std::vector<dou
                              const std::vector<double>& rho, double sound_speed,
                              const Viscosity& visc, std::vector<double>& acc);
 
+// The pressure force of given particles k (the closed edge's boundary neutrals) on the
+// others when their p_k / rho_k^2 is p_over_rho2[k] instead of a^2 / rho_k: adds
+//   -m_k (p_over_rho2[k] - a^2 / rho_k) dW_ak/dz_a
+// to acc_a of every particle a not among them (pairs within the symmetrised kernel's support).
+void correct_pressure_of(const std::vector<size_t>& particles, const std::vector<double>& z,
+                         const std::vector<double>& mass, const std::vector<double>& h,
+                         const std::vector<double>& rho, double sound_speed,
+                         const std::vector<double>& p_over_rho2, std::vector<double>& acc);
+
 // Self-gravity of the plane-parallel layer, eq. (25): acc = -+ 4 pi G sigma, sigma the mass
 // per area between the mid-plane z = 0 and the particle (cumulative sum over the sorted
 // particles, half of the particle's own mass). Minus for z > 0, plus for z < 0.

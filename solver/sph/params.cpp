@@ -93,11 +93,14 @@ std::vector<ParamSpec> sph_param_specs() {
        "times a / (2 pi G sigma_inf); 0 starts from the particle layout of eq. (20) as is", "sph"},
       choice_spec<BoundaryField>(
           "sph_boundary_field", BoundaryField::Envelope,
-          {{BoundaryField::Constant, "constant"}, {BoundaryField::Alpha, "alpha"}, {BoundaryField::Envelope, "envelope"}},
+          {{BoundaryField::Constant, "constant"}, {BoundaryField::Alpha, "alpha"}, {BoundaryField::Envelope, "envelope"}, {BoundaryField::Closed, "closed"}},
           "field of the boundary ions: envelope = the envelope's initial magnetisation held, "
           "B^2/rho = alpha0 at the neutral density there (as the grid's truncated edge holds its "
-          "initial B); constant = that of the outermost cloud ion (zero gradient); alpha = B^2/rho "
-          "of the outermost cloud ion kept",
+          "initial B; flux leaves); constant = that of the outermost cloud ion (zero gradient); "
+          "alpha = B^2/rho of the outermost cloud ion kept; closed = no ion and no flux leaves "
+          "the cloud (as grid_edge = closed): the boundary ions mirror the cloud ions about the "
+          "neutrals' surface (dB/dz = 0 there), the boundary neutrals carry the envelope's weight "
+          "less the edge field's pressure (sph_edge_ions has no effect; isothermal only)",
           "sph"),
       choice_spec<BoundarySpacing>(
           "sph_boundary_spacing", BoundarySpacing::EdgeVolume,

@@ -172,6 +172,7 @@ Diagnostics SphSolver::diagnostics() const {
       {"bared_events", double(bared_.size())},
       {"escaped", double(escaped_)},
       {"envelope", double(entered_envelope_)},
+      {"reflected", double(reflected_)},
       {"com_z", centre_of_mass() * c.length / u.length},
       {"rho_c", central_density() * c.density / u.density},
       {"B_c", central_field() * c.B / u.B},

@@ -21,6 +21,9 @@ SphSolver::~SphSolver() = default;
 SphSolver::SphSolver(const SphConfig& config)
     : cfg_(config), stepper_(IonStepper::make(cfg_)), energy_(Thermodynamics::make(cfg_)) {
   to_tilde_time_ = cfg_.code.time / cfg_.tilde.time;
+  if (cfg_.closed() && cfg_.energy)
+    throw std::invalid_argument("sph: sph_boundary_field = closed is isothermal only; set "
+                                "energy_equation = false or another sph_boundary_field");
   set_particle_threads(cfg_.threads);
   set_up();
   if (cfg_.relax_dynamical_times > 0.0) relax();

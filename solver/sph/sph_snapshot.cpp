@@ -1,5 +1,6 @@
 #include "solver/sph/sph_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,8 @@ SolverState SphSolver::snapshot() const {
                 {"escaped", double(escaped_)},
                 {"entered_envelope", double(entered_envelope_)},
                 {"escaped_flux", escaped_flux_},
+                {"boundary_field", double(int(cfg_.boundary_field))},
+                {"reflected", double(reflected_)},
                 {"rho_floor", rho_floor_},
                 {"particles", double(cfg_.particles)},
                 {"alpha0", cfg_.alpha0},
@@ -80,6 +83,15 @@ void SphSolver::restore(const SolverState& st) {
     throw std::runtime_error("sph snapshot was made with sph_particles = " +
                              std::to_string(st.scalar("particles")) +
                              " and another alpha0; set them to match");
+  // the edge's kind (snapshots before the closed edge carry none: an open edge)
+  const bool has_field = std::any_of(st.scalars.begin(), st.scalars.end(),
+                                     [](const auto& kv) { return kv.first == "boundary_field"; });
+  const long field = has_field ? st.integer("boundary_field", 0, 3) : -1;
+  const bool closed_file = field == long(SphConfig::BoundaryField::Closed);
+  if (closed_file != cfg_.closed() || (has_field && field != long(cfg_.boundary_field)))
+    st.refuse("boundary_field", "is " + std::to_string(field) + " (sph_boundary_field of the run "
+              "that wrote it) but the solver has " + std::to_string(int(cfg_.boundary_field)) +
+              "; set sph_boundary_field to match");
   // Everything is checked into locals first: a refused snapshot leaves the solver as it was.
   Neutrals n = n_;
   Ions i = i_;
@@ -116,6 +128,7 @@ void SphSolver::restore(const SolverState& st) {
   const long entered_envelope = st.integer("entered_envelope", 0, kMaxRestoredCount);
   const double escaped_flux = st.real("escaped_flux", -kMaxRestoredReal, kMaxRestoredReal);
   const double rho_floor = st.real("rho_floor", 0.0, kMaxRestoredReal);
+  const long reflected = has_field ? st.integer("reflected", 0, kMaxRestoredCount) : 0;
   auto term = [&](const char* key) {  // a time-step term may be infinite (no such limit)
     const double x = st.scalar(key);
     if (std::isnan(x)) st.refuse(key, "is NaN");
@@ -143,6 +156,7 @@ void SphSolver::restore(const SolverState& st) {
   escaped_ = escaped;
   entered_envelope_ = entered_envelope;
   escaped_flux_ = escaped_flux;
+  reflected_ = reflected;
   rho_floor_ = rho_floor;
   terms_ = terms;
 }

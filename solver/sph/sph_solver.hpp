@@ -53,8 +53,12 @@ struct SphConfig {
   double relax_dynamical_times = 2.0;   // damped relaxation before t = 0
   bool sqrt_density_placement = true;    // particle spacing ~ rho^{-1/2} (else equal mass)
   bool gradient_correction = true;       // normalised field gradient in the drift
-  enum class BoundaryField { Constant, Alpha, Envelope };
+  // Closed: no ion and no flux leaves the cloud; the boundary ions mirror the cloud ions
+  // about the neutrals' surface, the boundary neutrals follow the edge neutral's volume and
+  // carry the envelope's weight less the edge field's pressure (boundaries.cpp, docs/sph.md)
+  enum class BoundaryField { Constant, Alpha, Envelope, Closed };
   BoundaryField boundary_field = BoundaryField::Envelope;  // field of the boundary ions
+  bool closed() const { return boundary_field == BoundaryField::Closed; }
   bool boundary_pair_spacing = false;    // boundary ions at the edge pair's spacing (else 1/n_edge)
   bool edge_ions_escape = true;          // ions beyond the neutral edge leave (else freeze)
   bool boundary_linear = false;          // boundary-neutral accelerations: linear (paper) or constant
@@ -118,6 +122,7 @@ class SphSolver final : public Solver {
   ParticleTable ion_table() const;
   const std::vector<BaredEvent>& bared_events() const { return bared_; }
   long escaped() const { return escaped_; }
+  long reflected() const { return reflected_; }  // closed edge: ions reflected at a surface
   const TimestepTerms& timestep_terms() const { return terms_; }
   const SphConfig& config() const { return cfg_; }
   long steps() const { return steps_; }
@@ -162,6 +167,14 @@ class SphSolver final : public Solver {
   void compute_timestep_terms();
   void check_finite() const;
 
+  // the closed edge (boundaries.cpp): boundary neutrals placed from the edge neutral, the
+  // surfaces z_surface_ between the edge neutral and the first boundary neutral, cloud ions
+  // beyond a surface reflected into the cloud (counted), the boundary neutrals' p / rho^2
+  void place_boundary_neutrals();
+  void confine_ions();
+  void rebuild_mirror_ions();
+  void mirror_boundary_drift();
+  void closed_boundary_pressure();  // corrects n_.acc_pressure (after layer_gravity's sigma)
   // boundary ions (boundaries.cpp)
   void rebuild_boundary_ions();
   void extrapolate_boundary_field();
@@ -223,10 +236,13 @@ class SphSolver final : public Solver {
   long escaped_ = 0;
   long entered_envelope_ = 0;
   double escaped_flux_ = 0.0;
+  long reflected_ = 0;                 // closed edge: cloud ions reflected at a surface
+  double z_surface_[2] = {0.0, 0.0};   // closed edge: the cloud's surfaces (lower, upper)
   double rho_floor_ = 0.0;
   // work space, allocated once
   std::vector<size_t> perm_;
   std::vector<char> keep_;
+  std::vector<size_t> boundary_neutrals_;
   Ions padded_;
   size_t boundary_ions_per_side_ = 0;
   std::vector<double> scratch_;
@@ -242,6 +258,8 @@ class SphSolver final : public Solver {
     long escaped = 0, entered_envelope = 0;
     size_t bared = 0;
     double escaped_flux = 0.0, radiated = 0.0, boundary_work = 0.0;
+    long reflected = 0;
+    double z_surface[2] = {0.0, 0.0};
     TimestepTerms terms;
     void save(const SphSolver& s);
     void restore(SphSolver& s) const;

@@ -20,6 +20,7 @@ void SphSolver::sort_species() {
 }
 
 void SphSolver::compute_state() {
+  if (cfg_.closed()) place_boundary_neutrals();
   sort_species();
   energy_->set_boundary(n_);
   compute_neutral_density();
@@ -44,10 +45,13 @@ void SphSolver::compute_neutral_density() {
 // (eq. 24/23), ion velocity (eq. 26). The RKL2 stages call this alone (neutrals held).
 void SphSolver::compute_ion_state() {
   // ions: smoothing length for the neutral neighbours; bared ions before the sums
+  if (cfg_.closed()) confine_ions();  // closed: no ion leaves, none is bared
   interpolate_smoothing_length(i_.z, n_.z, n_.h, i_.h_cross);
   // bared ions leave the layer (their flux is booked as escaped); envelope ions freeze in
   const EdgeEvents ev =
-      classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, cfg_.edge_ions_escape, i_.flag);
+      cfg_.closed()
+          ? EdgeEvents{}
+          : classify_edge_ions(i_.z, i_.h_cross, n_.z, n_.flag, cfg_.edge_ions_escape, i_.flag);
   for (size_t k : ev.bared) {
     bared_.push_back({time(), steps_, i_.id[k], i_.z[k] * cfg_.code.length / cfg_.tilde.length});
     escaped_flux_ += i_.flux[k];
@@ -82,6 +86,7 @@ void SphSolver::compute_ion_state() {
   // eq. (26) first term; drift eq. (24) or (23)
   drift_velocity(i_.z, i_.h, i_.mass, i_.rho_i, i_.B, i_.v, i_.rho_n, drift_inputs(), i_.vd);
   const bool ok_vd = extrapolate_from_cloud(i_.z, i_.flag, i_.vd);
+  if (cfg_.closed()) mirror_boundary_drift();
   const bool ok_vn = extrapolate_from_cloud(i_.z, i_.flag, i_.v_neutral);
   if (!ok_vd || !ok_vn)
     throw std::runtime_error("sph: fewer than two cloud ions left on one side of the layer; "
@@ -112,6 +117,7 @@ void SphSolver::compute_neutral_forces() {
   }
   energy_->pressure(n_, cfg_);  // a^2 rho, or (gamma - 1) rho u with du/dt (energy.hpp)
   layer_gravity(n_.z, n_.mass, kG, n_.acc_gravity, n_.sigma);  // sigma also for the outputs
+  if (cfg_.closed()) closed_boundary_pressure();  // the envelope's weight less B_s^2/2mu0
   if (!cfg_.gravity) std::fill(n_.acc_gravity.begin(), n_.acc_gravity.end(), 0.0);
   // boundary neutrals: pressure and drag of the outermost cloud neutral (constant) or the
   // paper's linear extrapolation; gravity is their own
@@ -156,6 +162,7 @@ void SphSolver::compute_timestep_terms() {
     }
   }
   terms_ = t;
+
 }
 
 void SphSolver::check_finite() const {

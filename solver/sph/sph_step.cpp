@@ -97,6 +97,7 @@ void SphSolver::Checkpoint::save(const SphSolver& s) {
   escaped = s.escaped_, entered_envelope = s.entered_envelope_, bared = s.bared_.size();
   escaped_flux = s.escaped_flux_, radiated = s.radiated(), boundary_work = s.boundary_work();
   terms = s.terms_;
+  reflected = s.reflected_, z_surface[0] = s.z_surface_[0], z_surface[1] = s.z_surface_[1];
 }
 
 void SphSolver::Checkpoint::restore(SphSolver& s) const {
@@ -104,6 +105,7 @@ void SphSolver::Checkpoint::restore(SphSolver& s) const {
   s.escaped_ = escaped, s.entered_envelope_ = entered_envelope, s.bared_.resize(bared);
   s.escaped_flux_ = escaped_flux, s.energy_->set_books(radiated, boundary_work);
   s.terms_ = terms;
+  s.reflected_ = reflected, s.z_surface_[0] = z_surface[0], s.z_surface_[1] = z_surface[1];
 }
 
 // a step that loses a quarter of the ions (or whose implicit system is singular) is taken
