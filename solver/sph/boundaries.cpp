@@ -270,8 +270,8 @@ void SphSolver::mirror_boundary_drift() {
 // cloud neutrals' pressure accelerations from the isothermal a^2 rho of the boundary neutrals
 // to it.
 void SphSolver::closed_boundary_pressure() {
-  std::vector<size_t>& boundary = boundary_neutrals_;
-  boundary.clear();
+  std::vector<std::uint8_t>& boundary = boundary_neutrals_;
+  boundary.assign(n_.size(), 0);
   scratch_.assign(n_.size(), 0.0);
   const size_t nb = boundary_ions_per_side_;
   double p_out[2];
@@ -286,7 +286,7 @@ void SphSolver::closed_boundary_pressure() {
   }
   for (size_t k = 0; k < n_.size(); ++k) {
     if (is_cloud(n_.flag[k])) continue;
-    boundary.push_back(k);
+    boundary[k] = 1;
     scratch_[k] = p_out[n_.z[k] < 0.0 ? 0 : 1] / (n_.rho[k] * n_.rho[k]);
   }
   correct_pressure_of(boundary, n_.z, n_.mass, n_.h, n_.rho, cfg_.sound_speed, scratch_,

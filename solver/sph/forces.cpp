@@ -41,18 +41,24 @@ double pressure_acceleration(const std::vector<double>& z, const std::vector<dou
   return vsig;
 }
 
-void correct_pressure_of(const std::vector<size_t>& particles, const std::vector<double>& z,
+void correct_pressure_of(const std::vector<std::uint8_t>& given, const std::vector<double>& z,
                          const std::vector<double>& m, const std::vector<double>& h,
                          const std::vector<double>& rho, double a,
                          const std::vector<double>& p_over_rho2, std::vector<double>& acc) {
   const double a2 = a * a;
-  for (size_t k : particles) {
-    const double excess = p_over_rho2[k] - a2 / rho[k];
-    for (size_t i = 0; i < z.size(); ++i) {
-      if (std::find(particles.begin(), particles.end(), i) != particles.end()) continue;
-      const double dz = z[i] - z[k];
-      if (std::abs(dz) >= kKernelSupport * std::max(h[i], h[k])) continue;
-      acc[i] -= m[k] * excess * kernel_gradient_sym(dz, h[i], h[k]);
+  const double reach = kKernelSupport * *std::max_element(h.begin(), h.end());
+  const long n = long(z.size());
+  for (long k = 0; k < n; ++k) {
+    if (!given[size_t(k)]) continue;
+    const double excess = p_over_rho2[size_t(k)] - a2 / rho[size_t(k)];
+    for (const long step : {-1L, 1L}) {  // sorted: walk away from k until beyond any support
+      for (long i = k + step; i >= 0 && i < n && std::abs(z[size_t(i)] - z[size_t(k)]) < reach;
+           i += step) {
+        const double dz = z[size_t(i)] - z[size_t(k)];
+        if (given[size_t(i)] || std::abs(dz) >= kKernelSupport * std::max(h[size_t(i)], h[size_t(k)]))
+          continue;
+        acc[size_t(i)] -= m[size_t(k)] * excess * kernel_gradient_sym(dz, h[size_t(i)], h[size_t(k)]);
+      }
     }
   }
 }

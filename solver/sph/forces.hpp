@@ -1,6 +1,7 @@
 #pragma once
 // Accelerations of the neutral particles (paper section 3), code units (G = 1).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace adl::sph {
@@ -23,11 +24,11 @@ double pressure_acceleration(const std::vector<double>& z, const std::vector<dou
                              const std::vector<double>& rho, double sound_speed,
                              const Viscosity& visc, std::vector<double>& acc);
 
-// The pressure force of given particles k (the closed edge's boundary neutrals) on the
-// others when their p_k / rho_k^2 is p_over_rho2[k] instead of a^2 / rho_k: adds
-//   -m_k (p_over_rho2[k] - a^2 / rho_k) dW_ak/dz_a
-// to acc_a of every particle a not among them (pairs within the symmetrised kernel's support).
-void correct_pressure_of(const std::vector<size_t>& particles, const std::vector<double>& z,
+// The pressure force of the particles k with given[k] != 0 (the closed edge's boundary
+// neutrals) on the others when their p_k / rho_k^2 is p_over_rho2[k] instead of a^2 / rho_k:
+// adds -m_k (p_over_rho2[k] - a^2 / rho_k) dW_ak/dz_a to acc_a of every particle a not given
+// (pairs within the symmetrised kernel's support, as pressure_acceleration). z sorted.
+void correct_pressure_of(const std::vector<std::uint8_t>& given, const std::vector<double>& z,
                          const std::vector<double>& mass, const std::vector<double>& h,
                          const std::vector<double>& rho, double sound_speed,
                          const std::vector<double>& p_over_rho2, std::vector<double>& acc);

@@ -242,7 +242,7 @@ class SphSolver final : public Solver {
   // work space, allocated once
   std::vector<size_t> perm_;
   std::vector<char> keep_;
-  std::vector<size_t> boundary_neutrals_;
+  std::vector<std::uint8_t> boundary_neutrals_;  // closed edge: 1 for a boundary neutral
   Ions padded_;
   size_t boundary_ions_per_side_ = 0;
   std::vector<double> scratch_;
