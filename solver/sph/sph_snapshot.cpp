@@ -88,10 +88,12 @@ void SphSolver::restore(const SolverState& st) {
                                      [](const auto& kv) { return kv.first == "boundary_field"; });
   const long field = has_field ? st.integer("boundary_field", 0, 3) : -1;
   const bool closed_file = field == long(SphConfig::BoundaryField::Closed);
-  if (closed_file != cfg_.closed() || (has_field && field != long(cfg_.boundary_field)))
-    st.refuse("boundary_field", "is " + std::to_string(field) + " (sph_boundary_field of the run "
-              "that wrote it) but the solver has " + std::to_string(int(cfg_.boundary_field)) +
-              "; set sph_boundary_field to match");
+  if (closed_file != cfg_.closed() || (has_field && field != long(cfg_.boundary_field))) {
+    static const char* const kNames[] = {"constant", "alpha", "envelope", "closed"};
+    const std::string in_file = has_field ? kNames[field] : "absent (an older snapshot: open)";
+    st.refuse("boundary_field", "is " + in_file + " but the solver's sph_boundary_field is " +
+                                    kNames[int(cfg_.boundary_field)] + "; set it to match");
+  }
   // Everything is checked into locals first: a refused snapshot leaves the solver as it was.
   Neutrals n = n_;
   Ions i = i_;

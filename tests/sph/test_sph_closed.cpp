@@ -126,7 +126,13 @@ TEST(SphClosedEdge, RestartThroughHdf5IsBitIdenticalAndCarriesTheChoice) {
   Params leaking = p;
   leaking.set("sph_boundary_field", std::string("envelope"));
   sph::SphSolver other(leaking);
-  EXPECT_THROW(other.restore(first.snapshot()), std::runtime_error);
+  try {
+    other.restore(first.snapshot());
+    FAIL() << "a closed edge's snapshot was restored into an open edge";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("boundary_field"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("closed"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(resumed.restore(other.snapshot()), std::runtime_error);
 }
 
