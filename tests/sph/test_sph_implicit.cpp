@@ -40,8 +40,11 @@ struct Drift {
   DriftInputs in;
   std::vector<double> number, B, rho_sum, v, vd;
   bool update_masses = true;
+  std::vector<long> field_from;  // k >= 0: B_k = B of ion k (the closed edge's mirror ions)
   void evaluate() {
     frozen_field(ions.z, ions.flux, ions.h, number, B, kEta, 1e-12);
+    for (size_t k = 0; k < field_from.size(); ++k)
+      if (field_from[k] >= 0) B[k] = B[size_t(field_from[k])];
     if (update_masses) update_ion_masses(ions.z, ions.h, ions.rho_i, ions.mass, rho_sum);
     v.assign(ions.z.size(), 0.0);
     drift_velocity(ions.z, ions.h, ions.mass, ions.rho_i, B, v, ions.rho_n, in, vd);
@@ -125,14 +128,18 @@ TEST(ImplicitDrift, JacobianIsTheDriftsDerivativeWithTheMassesHeld) {
 
 TEST(ImplicitDrift, JacobianFollowsTheBoundaryIonsPositionMap) {
   // The solver's boundary ions are held (no drift of their own) but placed from the edge ions
-  // (SphSolver::boundary_rule): rigidly with the edge ion (edge_volume, {edge, edge}, {1, 0})
-  // or at the edge pair's spacing (edge_pair, {edge, inner}, {1 + j, -j}). J must carry that
+  // (SphSolver::boundary_rule): rigidly with the edge ion (edge_volume, {edge, edge}, {1, 0}),
+  // at the edge pair's spacing (edge_pair, {edge, inner}, {1 + j, -j}) or, for the closed
+  // edge, as the mirror images of the cloud ions about a held surface ({m, m}, {-1, 0}, with
+  // B_k = B_m: field source m, factor Phi_m; measured 5.8e-9, without the field map 0.34). J must carry that
   // map: every drifting row against central differences in which the boundary ions move by the
   // map, on a line with a smooth field (no degenerate front), masses held.
   constexpr double kMappedTol = 1e-6;  // ||J - J_fd||_F / ||J_fd||_F over the drifting rows
   const int n = 60, nb = 6;            // nb boundary ions each side
   const double dx = 0.1;
-  for (const bool rigid : {true, false}) {
+  enum class Rule { Rigid, EdgePair, Mirror };
+  for (const Rule rule : {Rule::Rigid, Rule::EdgePair, Rule::Mirror}) {
+    const bool rigid = rule == Rule::Rigid;
     barenblatt::Ions ions;
     for (int k = 0; k < n; ++k) {
       ions.z.push_back((k - 0.5 * (n - 1)) * dx);
@@ -144,21 +151,36 @@ TEST(ImplicitDrift, JacobianFollowsTheBoundaryIonsPositionMap) {
     ions.rho_n.assign(size_t(n), 1.0);
     std::vector<std::uint8_t> active(size_t(n), 1);
     std::vector<PositionMap> map(static_cast<size_t>(n));
-    for (int k = 0; k < n; ++k) map[size_t(k)] = {{k, k}, {1.0, 0.0}};
+    std::vector<long> source(static_cast<size_t>(n));
+    std::vector<double> factor(ions.flux);
+    for (int k = 0; k < n; ++k) map[size_t(k)] = {{k, k}, {1.0, 0.0}}, source[size_t(k)] = k;
+    std::vector<long> field_from(size_t(n), -1);
     for (int j = 1; j <= nb; ++j) {
       for (const int side : {-1, 1}) {
         const int k = side < 0 ? nb - j : n - 1 - nb + j;
         const int edge = side < 0 ? nb : n - 1 - nb, inner = edge - side;
         active[size_t(k)] = 0;
-        map[size_t(k)] = rigid ? PositionMap{{edge, edge}, {1.0, 0.0}}
-                               : PositionMap{{edge, inner}, {1.0 + j, -double(j)}};
+        // the mirror of the cloud ion j - 1 places inward from the edge (the uniform line is
+        // its own mirror about the mid-point between the edge ion and the first boundary ion)
+        const int m = edge + side * (j - 1) * -1;
+        if (rule == Rule::Mirror) {
+          map[size_t(k)] = PositionMap{{m, m}, {-1.0, 0.0}};
+          source[size_t(k)] = m, factor[size_t(k)] = ions.flux[size_t(m)];
+          field_from[size_t(k)] = m;
+        } else {
+          map[size_t(k)] = rigid ? PositionMap{{edge, edge}, {1.0, 0.0}}
+                                 : PositionMap{{edge, inner}, {1.0 + j, -double(j)}};
+        }
       }
     }
     Drift d(ions, inputs(DriftFormula::Eq24, true));
     d.update_masses = false;
+    d.field_from = field_from;
     d.evaluate();
     ImplicitDriftState st = d.state(active);
     st.position_map = &map;
+    st.field_source = &source;
+    st.field_factor = &factor;
     ImplicitDrift imp;
     imp.assemble(st, d.in);
     const std::vector<double> Jv = imp.jacobian_dense();
@@ -186,9 +208,12 @@ TEST(ImplicitDrift, JacobianFollowsTheBoundaryIonsPositionMap) {
       }
     }
     const double rel = std::sqrt(num / den);
-    std::printf("%s boundary ions: J vs finite differences over the drifting rows %.2e\n",
-                rigid ? "rigid (edge_volume)" : "edge-pair (edge_pair)", rel);
-    EXPECT_LT(rel, kMappedTol) << (rigid ? "rigid" : "edge pair");
+    const char* name = rule == Rule::Rigid      ? "rigid (edge_volume)"
+                       : rule == Rule::EdgePair ? "edge-pair (edge_pair)"
+                                                : "mirror (closed)";
+    std::printf("%s boundary ions: J vs finite differences over the drifting rows %.2e\n", name,
+                rel);
+    EXPECT_LT(rel, kMappedTol) << name;
     EXPECT_GT(mapped, 0.0);
   }
 }
