@@ -131,8 +131,8 @@ TEST(ImplicitDrift, JacobianFollowsTheBoundaryIonsPositionMap) {
   // (SphSolver::boundary_rule): rigidly with the edge ion (edge_volume, {edge, edge}, {1, 0}),
   // at the edge pair's spacing (edge_pair, {edge, inner}, {1 + j, -j}) or, for the closed
   // edge, as the mirror images of the cloud ions about a held surface ({m, m}, {-1, 0}, with
-  // B_k = B_m: field source m, factor Phi_m; measured 5.8e-9; on this line a mirror's own dn equals
-  // its source's, so the position map is what is exercised there). J must carry that
+  // B_k = B_m: field source m, factor Phi_m; measured 5.8e-9; on this line a mirror's own dn
+  // equals its source's, so the position map is what is exercised there). J must carry that
   // map: every drifting row against central differences in which the boundary ions move by the
   // map, on a line with a smooth field (no degenerate front), masses held.
   constexpr double kMappedTol = 1e-6;  // ||J - J_fd||_F / ||J_fd||_F over the drifting rows
