@@ -274,12 +274,13 @@ void SphSolver::closed_boundary_pressure() {
   boundary.assign(n_.size(), 0);
   scratch_.assign(n_.size(), 0.0);
   const size_t nb = boundary_ions_per_side_;
+  size_t outermost[2] = {n_.size(), 0};  // the outermost cloud neutrals (sorted)
+  for (size_t k = 0; k < n_.size(); ++k)
+    if (is_cloud(n_.flag[k])) outermost[0] = std::min(outermost[0], k), outermost[1] = k;
   double p_out[2];
   for (int side = 0; side < 2; ++side) {
-    size_t e = n_.size();  // the outermost cloud neutral (sorted)
-    for (size_t k = 0; k < n_.size(); ++k)
-      if (is_cloud(n_.flag[k]) && (e == n_.size() || side == 1)) e = k;
-    const double sigma_s = n_.sigma[e] + 0.5 * n_.mass[e];
+    const size_t e = outermost[side];
+    const double sigma_s = n_.sigma[e] + 0.5 * n_.mass[e];  // the cloud's column on that side
     const double b = i_.B[side == 0 ? nb : i_.size() - nb - 1];
     p_out[side] = 2.0 * si::pi * kG * (cfg_.sigma_inf * cfg_.sigma_inf - sigma_s * sigma_s) -
                   b * b / (2.0 * kMu0);
