@@ -336,11 +336,28 @@ const std::vector<ApiFunction>& api_functions() {
        "the paper's Fig. n (1, 2 or 3) from the current parameters", A::paper_figure},
       {"movie_stop", "movie_stop()",
        "finish the movie; returns the number of frames", A::movie_stop},
+      {"follow", "follow(id | 'outermost' [, every])",
+       "follow an ion of the sph run: ringed and labelled on every frame, sampled every "
+       "`every` of t~ (default 0.005) and at each frame, state changes printed; returns its "
+       "id; follow(-1) stops",
+       A::follow},
+      {"follow_history", "follow_history([path])",
+       "the followed ion's samples {t, z, B, vd, h, state} (tilde units); with path also "
+       "written as CSV", A::follow_history},
       {"log", "log(text)",
        "add a line to the run's log (shown on frames, kept in snapshots)", A::log},
       {"history", "history()", "the log as a list of strings", A::history},
       {"console", "console()",
        "hand over to the interactive console when the scene ends", A::console},
+      {"condensations", "condensations([threshold])",
+       "the 2D layer's condensations: {count, spacing, contrast, t, list = {{x, width, mass, "
+       "flux, mass_to_flux, peak_rho, contrast}, ...}} where the column exceeds threshold "
+       "(1.5) times its mean; z~, rho~, mass_to_flux against the initial layer's",
+       A::condensations},
+      {"linear_mode", "linear_mode()",
+       "the linear theory's fastest even mode for the current parameters (frozen flux or "
+       "drift as sph_drift): {k_fastest, k_fastest_zinf, lambda_fastest, lambda_fastest_zinf, "
+       "s_fastest, k_marginal_zinf, flux}, 1/z~, z~, 1/t~", A::linear_mode},
       {"help", "help()", "list these functions", A::help},
   };
   return f;
