@@ -75,7 +75,7 @@ Renderer::Renderer(int width, int height, const RendererOptions& options)
   io.IniFilename = nullptr;  // no saved layout: every frame starts from the same state
   io.LogFilename = nullptr;
   io.DisplaySize = ImVec2(float(width), float(height));
-  const float scale = std::clamp(height / 720.0f, 0.6f, 4.0f);
+  const float scale = std::clamp(height / 720.0f * options.text_scale, 0.6f, 4.0f);
   try {
     state_->fonts = load_fonts(*io.Fonts, options.font_path.empty() ? kDefaultFontPath
                                                                     : options.font_path,

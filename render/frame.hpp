@@ -49,11 +49,13 @@ struct PointerInput {
 
 struct RendererOptions {
   std::string font_path;  // empty: DejaVu Sans of fonts-dejavu-core
+  float text_scale = 1.0f;  // text (and its margins) times this; the window's large-text mode
 };
 
 class Renderer {
  public:
-  // Creates the off-screen context and the font atlas; font sizes follow height / 720.
+  // Creates the off-screen context and the font atlas; font sizes follow height / 720
+  // (times options.text_scale).
   Renderer(int width, int height, const RendererOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;

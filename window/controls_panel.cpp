@@ -16,31 +16,12 @@ ControlsPanel::ControlsPanel(int width, int height, int x_offset, bool print_con
       print_controls_(print_controls),
       actions_(std::move(actions)) {}
 
-void ControlsPanel::report_control(const std::string& name) {
-  if (!print_controls_ || reported_.count(name)) return;
-  reported_.insert(name);
-  // The widget itself, without its label (window pixels).
-  const ImVec2 a = ImGui::GetItemRectMin();
-  const ImVec2 b(std::min(ImGui::GetItemRectMax().x, a.x + ImGui::CalcItemWidth()),
-                 ImGui::GetItemRectMax().y);
-  std::printf("control %s %d %d %d %d\n", name.c_str(), int(a.x) + x_offset_, int(a.y),
-              int(b.x) + x_offset_, int(b.y));
-  std::fflush(stdout);
-}
-
-void ControlsPanel::draw(const PanelState& state) {
-  const app::Run& run = state.run;
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(float(width_), float(height_)), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(1.0f);
-  ImGui::Begin("controls", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.84f, 0.86f, 0.90f, 1));
-  ImGui::PushItemWidth(std::floor(width_ * 0.5f));
-  const double t = run.time();
-  const double yr = run.params().tilde_units().time / si::yr;
-  ImGui::Text("t~ = %.4g  (%.3g yr)", t, t * yr);
+// Time, play, speed and the outputs.
+void ControlsPanel::time_controls(const PanelState& state) {
+  const TildeUnits clock = state.run.clock_units();
+  const double t = state.run.time();
+  if (state.physical) ImGui::Text("%s  (t~ = %.4g)", shown_time(t, clock, true).c_str(), t);
+  else ImGui::Text("%s  (%.3g yr)", shown_time(t, clock, false).c_str(), t * clock.time / si::yr);
   ImGui::Text("%.0f frames/s%s", state.frames_per_second, state.held ? "   held" : "");
   if (ImGui::Button(state.playing ? "Pause" : "Play")) actions_.toggle_play();
   report_control("play");
@@ -53,6 +34,7 @@ void ControlsPanel::draw(const PanelState& state) {
   float speed = float(state.speed);
   if (ImGui::SliderFloat("t~ per s", &speed, 0.01f, 100.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
     actions_.set_speed(speed);
+  if (state.physical) ImGui::Text("  = %.3g yr of the layer per second", state.speed * clock.time / si::yr);
   if (ImGui::Button("PNG")) actions_.png();
   report_control("png");
   ImGui::SameLine();
@@ -61,19 +43,94 @@ void ControlsPanel::draw(const PanelState& state) {
   ImGui::SameLine();
   if (ImGui::Button(state.recording ? "Stop movie" : "Record movie")) actions_.toggle_movie();
   report_control("movie");
+  bool physical = state.physical, large = state.large_text;
+  if (ImGui::Checkbox("physical units (u)", &physical)) actions_.toggle_units();
+  ImGui::SameLine();
+  if (ImGui::Checkbox("large text (t)", &large)) actions_.toggle_large_text();
+  if (state.message_shown) {
+    if (ImGui::Button("Dismiss the message (Enter)")) actions_.dismiss();
+    report_control("dismiss");
+  }
+}
+
+// The time slider over the frames kept so far: dragging it shows an earlier frame (the run
+// pauses); Live (or Play) returns to the running state.
+void ControlsPanel::history_controls(const PanelState& state) {
+  const FrameHistory& h = state.history;
+  const TildeUnits clock = state.run.clock_units();
+  if (h.size() == 0) {
+    ImGui::TextDisabled("earlier frames: none yet");
+    return;
+  }
+  int index = state.replay >= 0 ? int(state.replay) : int(h.size()) - 1;
+  const std::string label = state.replay >= 0 ? shown_time(h.at(size_t(index)).t, clock, state.physical)
+                                              : "live";
+  if (ImGui::SliderInt("earlier frames", &index, 0, int(h.size()) - 1, label.c_str(),
+                       ImGuiSliderFlags_AlwaysClamp))
+    actions_.replay(size_t(index));
+  report_control("history");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%zu frames kept, one every %.3g t~ (%.1f of %.0f MiB); arrows step, End: live",
+                      h.size(), h.interval(), h.bytes() / 1048576.0, h.byte_budget() / 1048576.0);
+  if (state.replay >= 0) {
+    ImGui::SameLine();
+    if (ImGui::Button("Live")) actions_.live();
+    report_control("live");
+  }
+}
+
+void ControlsPanel::report_control(const std::string& name) {
+  if (!print_controls_ || reported_.count(name)) return;
+  reported_.insert(name);
+  // The widget itself, without its label (window pixels).
+  const ImVec2 a = ImGui::GetItemRectMin();
+  const ImVec2 b(std::min(ImGui::GetItemRectMax().x, a.x + ImGui::CalcItemWidth()),
+                 ImGui::GetItemRectMax().y);
+  std::printf("control %s %d %d %d %d\n", name.c_str(), int(a.x) + x_offset_, int(a.y),
+              int(b.x) + x_offset_, int(b.y));
+  std::fflush(stdout);
+}
+
+void ControlsPanel::place(int width, int height, int x_offset) {
+  width_ = width, height_ = height, x_offset_ = x_offset;
+  reported_.clear();  // moved: printed again
+}
+
+std::string shown_time(double t_tilde, const TildeUnits& clock, bool physical) {
+  char buf[64];
+  if (physical) std::snprintf(buf, sizeof buf, "t = %.4g yr", t_tilde * clock.time / si::yr);
+  else std::snprintf(buf, sizeof buf, "t~ = %.4g", t_tilde);
+  return buf;
+}
+
+void ControlsPanel::draw(const PanelState& state) {
+  const app::Run& run = state.run;
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(float(width_), float(height_)), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  ImGui::Begin("controls", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.84f, 0.86f, 0.90f, 1));
+  ImGui::PushItemWidth(std::floor(width_ * 0.4f));  // the rest: the label and its unit
+  time_controls(state);
+  history_controls(state);
   // A solver started afresh, as the console line solver('name'): run by the view's loop,
   // never inside a step.
+  const std::vector<std::string> solvers = app::solver_names();
   ImGui::TextUnformatted(state.in_scene ? "solver (after the scene's script):" : "solver:");
-  for (const auto& name : app::solver_names()) {
-    ImGui::SameLine();
+  for (size_t i = 0; i < solvers.size(); ++i) {
+    const std::string& name = solvers[i];
+    if (i > 0) ImGui::SameLine();
     if (ImGui::Button(name.c_str())) actions_.queue_line("solver('" + name + "')");
   }
   // A reference drawn beside the main solver, as the console line reference('name'); it
   // restarts with the solver, so add it before pressing a solver button (added mid-run it
   // first catches up to the current time).
   ImGui::TextUnformatted("show a reference:");
-  for (const auto& name : app::solver_names()) {
-    ImGui::SameLine();
+  for (size_t i = 0; i < solvers.size(); ++i) {
+    const std::string& name = solvers[i];
+    if (i > 0) ImGui::SameLine();
     const std::string label = "+" + name;
     if (ImGui::Button(label.c_str())) actions_.queue_line("reference('" + name + "')");
   }

@@ -11,6 +11,7 @@
 
 #include "app/session/run.hpp"
 #include "solver/core/params.hpp"
+#include "window/frame_history.hpp"
 
 namespace adl::window {
 
@@ -20,7 +21,13 @@ struct PanelState {
   double frames_per_second;
   bool playing, held, recording, in_scene;
   double speed;  // t~ per second of wall time
+  bool physical, large_text, message_shown;
+  const FrameHistory& history;
+  long replay;  // the history frame shown, -1: live
 };
+
+// A time as the window shows it: "t~ = 0.3" or, in physical units, "t = 1.6e+04 yr".
+std::string shown_time(double t_tilde, const TildeUnits& clock, bool physical);
 
 // What the widgets do, called during draw() in the order of the widgets.
 struct PanelActions {
@@ -28,6 +35,8 @@ struct PanelActions {
   std::function<void(double)> set_speed;
   std::function<void(const std::string&)> queue_line;  // a console line for the view's loop
   std::function<void(const ParamSpec&, double)> set_parameter;
+  std::function<void(size_t)> replay;  // show the history's frame i (pauses)
+  std::function<void()> live, toggle_units, toggle_large_text, dismiss;
 };
 
 class ControlsPanel {
@@ -35,10 +44,14 @@ class ControlsPanel {
   // width x height: the panel's pixels; x_offset: its left edge in the window, for
   // print_controls (each widget's window rectangle printed once, for tests).
   ControlsPanel(int width, int height, int x_offset, bool print_controls, PanelActions actions);
+  // After a resize: the panel's pixels and its left edge in the window.
+  void place(int width, int height, int x_offset);
   void draw(const PanelState& state);
 
  private:
   void report_control(const std::string& name);
+  void time_controls(const PanelState& state);
+  void history_controls(const PanelState& state);
   std::vector<std::string> shown_groups(const app::Run& run) const;
   void parameter_control(const ParamSpec& spec, double current);
 

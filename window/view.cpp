@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -16,10 +15,13 @@
 #include "app/session/lua_session.hpp"
 #include "app/session/run_pictures.hpp"
 #include "render/frame.hpp"
-#include "render/output.hpp"
-#include "solver/io/csv.hpp"
 #include "window/console_input.hpp"
 #include "window/controls_panel.hpp"
+#include "window/frame_history.hpp"
+#include "window/overlay.hpp"
+#include "window/screen.hpp"
+#include "window/view_keys.hpp"
+#include "window/view_outputs.hpp"
 
 namespace adl::window {
 namespace {
@@ -33,6 +35,15 @@ using Clock = std::chrono::steady_clock;
 const char* const kRestartSignal = "adlayer view: restart requested";
 const char* const kQuitSignal = "adlayer view: quit requested";
 constexpr double kFrameInterval = 1.0 / 60;  // the window shows at most 60 frames a second
+constexpr double kFrameAspect = 16.0 / 9;    // the frame's, as movies and `--frames`
+constexpr int kMovieWidth = 1280, kMovieHeight = 720;
+constexpr float kReadableScale = 0.8f;  // fonts never under 0.8 of their 720-row size (12 px labels)
+constexpr float kLargeText = 1.5f;      // --large-text, key t
+constexpr float kLargePanelText = 1.25f;
+constexpr int kPanelWidth = 360;        // the control panel at 720 rows, normal text
+constexpr float kPanelShare = 0.36f;    // of the window's width at most
+constexpr double kResizeSettle = 0.2;   // s: a resized window is drawn afresh once it settles
+constexpr size_t kHistoryFrames = 4096;  // the time slider's frames at most (and the byte budget)
 struct ViewSignal : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -54,36 +65,16 @@ class View {
   explicit View(const ViewOptions& o)
       : o_(o),
         layout_(render::parse_layout(o.layout)),
-        controls_width_(std::max(300, int(std::lround(380.0 * o.height / 720.0)))),
-        frame_renderer_(o.width, o.height),
-        controls_renderer_(controls_width_, o.height),
-        controls_(controls_width_, o.height, o.width, o.print_controls, panel_actions()) {
+        screen_("adlayer view" + (o.scene.empty() ? "" : "  " + o.scene), o.width, o.height, o.offscreen),
+        controls_(kPanelWidth, o.height, 0, o.print_controls, panel_actions()),
+        outputs_(o.out_dir, kMovieWidth, kMovieHeight, layout_),
+        history_(size_t(o.history_mib * 1048576.0), kHistoryFrames, o.step) {
     playing_ = !o.start_paused;
     speed_ = o.speed;
-    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");  // no GLX next to OSMesa
-    if (SDL_Init(SDL_INIT_VIDEO) != 0)
-      throw std::runtime_error(std::string("no window: SDL cannot open the display (") +
-                               SDL_GetError() + "); set DISPLAY or run under xvfb-run");
-    const std::string title = "adlayer view" + (o.scene.empty() ? "" : "  " + o.scene);
-    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
-                               o.width + controls_width_, o.height, SDL_WINDOW_SHOWN);
-    if (window_) sdl_ = SDL_CreateRenderer(window_, -1, SDL_RENDERER_SOFTWARE);
-    if (sdl_) {
-      frame_texture_ = SDL_CreateTexture(sdl_, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STREAMING,
-                                         o.width, o.height);
-      controls_texture_ = SDL_CreateTexture(sdl_, SDL_PIXELFORMAT_RGBA32,
-                                            SDL_TEXTUREACCESS_STREAMING, controls_width_, o.height);
-    }
-    if (!frame_texture_ || !controls_texture_) {
-      const std::string error = SDL_GetError();
-      close_sdl();
-      throw std::runtime_error("no window: " + error);
-    }
-    SDL_SetTextureBlendMode(frame_texture_, SDL_BLENDMODE_NONE);
-    SDL_SetTextureBlendMode(controls_texture_, SDL_BLENDMODE_NONE);
+    physical_ = o.physical;
+    large_text_ = o.large_text;
     started_ = Clock::now();
   }
-  ~View() { close_sdl(); }
 
   // Runs the scene, then goes on live, until the window is closed.
   int run() {
@@ -102,12 +93,13 @@ class View {
           SDL_Delay(1);
       } catch (const ViewSignal&) {
       } catch (const std::exception& e) {
-        std::printf("view: %s (paused)\n", e.what());
+        stop_message("the run stopped at " + time_text(run_->time()) + ": " + e.what() +
+                     "  (paused; Play tries again, Restart starts afresh)");
         playing_ = false;
       }
       if (restart_) scene_pending = true;
     }
-    stop_movie();
+    outputs_.stop_movie();
     const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
     std::printf("view: closed after %ld frames in %.1f s (%.1f frames per second; %.1f a second "
                 "with a new state)\n",
@@ -128,7 +120,11 @@ class View {
     for (const auto& nv : o_.sets) lua_->set_locked(nv);  // checked by parse_view_options
     for (const auto& [name, value] : window_values_) lua_->set_locked(name, value);
     pictures_ = std::make_unique<RunPictures>();
+    pictures_->set_physical_units(physical_);
     shown_state_.clear();
+    history_.clear();
+    replay_ = -1;
+    message_.clear();
     logged_ = 0;
     held_ = false;
     run_->every(o_.step, [this] { on_step(); }, app::Run::Owner::Host);
@@ -140,9 +136,19 @@ class View {
     in_scene_ = false;
     if (!ok && error.find(kRestartSignal) != std::string::npos) restart_ = true;
     else if (!ok && error.find(kQuitSignal) != std::string::npos) quit_ = true;
-    else if (!ok) std::printf("view: scene error: %s\n(the window goes on)\n", error.c_str());
+    else if (!ok) stop_message("scene error: " + error + "  (the window goes on; Restart runs the scene again)");
     else std::printf("view: the scene's script ended at t~ = %g; the run goes on live\n", run_->time());
     std::fflush(stdout);
+  }
+
+  // A stop or an error: on the terminal and in a banner over the frame, until dismissed.
+  void stop_message(const std::string& text) {
+    message_ = text;
+    std::printf("view: %s\n", text.c_str());
+    std::fflush(stdout);
+  }
+  std::string time_text(double t) const {
+    return shown_time(t, run_ ? run_->clock_units() : Params().tilde_units(), physical_);
   }
 
   double wall_seconds() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
@@ -186,14 +192,20 @@ class View {
     held_ = true;
     pump();  // the frame of this state, on screen
     if (!o_.dump_frame.empty()) {
-      render::write_png(o_.dump_frame, shown_frame());
+      render::write_png(o_.dump_frame, screen_.read_back(screen_layout_.frame));
       std::printf("view: wrote the shown frame to %s\n", o_.dump_frame.c_str());
     }
     if (!o_.dump_headless.empty()) {
-      render::Renderer headless(o_.width, o_.height);
+      render::RendererOptions options;
+      options.text_scale = frame_scale_;
+      render::Renderer headless(frame_renderer_->width(), frame_renderer_->height(), options);
       render::write_png(o_.dump_headless, headless.render(shown_data_, layout_));
       std::printf("view: wrote the headless frame to %s\n", o_.dump_headless.c_str());
     }
+    // What the frame says, for tests and demonstrations: its title, axes and heads-up lines.
+    std::printf("view: frame %s\n", shown_data_.title.c_str());
+    for (const auto& p : shown_data_.panels) std::printf("view: axes %s | %s\n", p.x.title.c_str(), p.y.title.c_str());
+    for (const auto& h : shown_data_.hud) std::printf("view: hud %s = %s\n", h.key.c_str(), h.value.c_str());
     std::printf("view: held at t~ = %g\n", run_->time());
     std::fflush(stdout);
   }
@@ -207,106 +219,216 @@ class View {
     return key;
   }
 
-  // The frame of the state, built as a scene's frame() builds it.
-  render::FrameData frame_data() { return pictures_->build(*run_); }
-
-  // The frame pixels as the window holds them (read back from SDL's renderer).
-  render::Image shown_frame() {
-    render::Image image;
-    image.width = o_.width;
-    image.height = o_.height;
-    image.rgba.resize(size_t(o_.width) * o_.height * 4);
-    const SDL_Rect rect{0, 0, o_.width, o_.height};
-    if (SDL_RenderReadPixels(sdl_, &rect, SDL_PIXELFORMAT_RGBA32, image.rgba.data(), o_.width * 4) != 0)
-      throw std::runtime_error(std::string("reading the window back: ") + SDL_GetError());
-    return image;
+  // The text scale of a renderer `rows` high: large text, and never under readable.
+  float text_scale(int rows, float large = kLargeText) const {
+    return std::max(large_text_ ? large : 1.0f, kReadableScale * 720.0f / float(std::max(rows, 1)));
+  }
+  // The panel's: larger text there too, less so (the frame is what the audience reads).
+  float panel_text_scale(int rows) const { return text_scale(rows, kLargePanelText); }
+  // The window's layout for its size; the renderers drawn afresh at the new sizes once a
+  // resize has settled (meanwhile the shown pixels are scaled).
+  void fit() {
+    const int w = screen_.width(), h = screen_.height();
+    const int panel = panel_hidden_ ? 0
+        : std::min(int(std::lround(kPanelWidth * h / 720.0f * panel_text_scale(h))), int(w * kPanelShare));
+    screen_layout_ = layout_screen(w, h, panel, kFrameAspect);
+    const SDL_Rect& f = screen_layout_.frame;
+    const SDL_Rect& p = screen_layout_.panel;
+    const bool settled = wall_seconds() - resized_at_ >= kResizeSettle;
+    const auto differs = [](const std::unique_ptr<render::Renderer>& r, const SDL_Rect& rect) {
+      return !r || r->width() != rect.w || r->height() != rect.h;
+    };
+    bool refitted = false;
+    if (!frame_renderer_ || (settled && (differs(frame_renderer_, f) || frame_scale_ != text_scale(f.h)))) {
+      render::RendererOptions options;
+      options.text_scale = frame_scale_ = text_scale(f.h);
+      frame_renderer_ = std::make_unique<render::Renderer>(f.w, f.h, options);
+      shown_key_.clear();
+      refitted = true;
+    }
+    if (p.w > 0 && (!panel_renderer_ || (settled && (differs(panel_renderer_, p) || panel_scale_ != panel_text_scale(p.h))))) {
+      render::RendererOptions options;
+      options.text_scale = panel_scale_ = panel_text_scale(p.h);
+      panel_renderer_ = std::make_unique<render::Renderer>(p.w, p.h, options);
+      controls_.place(p.w, p.h, p.x);
+      shown_controls_.clear();
+      refitted = true;
+    }
+    if (refitted && o_.print_controls)
+      std::printf("layout window %d %d frame %d %d %d %d panel %d %d %d %d text %.3g\n", w, h, f.x, f.y,
+                  f.w, f.h, p.x, p.y, p.w, p.h, frame_scale_);
+    if (refitted) layout_changed_ = true;
   }
 
-  // One window update: events, console lines, the control panel, the frame, present.
+  std::vector<Banner> banners() const {
+    std::vector<Banner> b;
+    if (!message_.empty()) b.push_back({Banner::Kind::Stop, message_});
+    if (replay_ >= 0)
+      b.push_back({Banner::Kind::Replay,
+                   "earlier frame: " + time_text(history_.at(size_t(replay_)).t) + "  (" +
+                       std::to_string(replay_ + 1) + " of " + std::to_string(history_.size()) +
+                       " kept); the run waits at " + time_text(run_->time()) +
+                       ".  Arrows step, End or Play: live"});
+    return b;
+  }
+  const render::FrameData& drawn_data() const {
+    return replay_ >= 0 ? history_.at(size_t(replay_)).frame : shown_data_;
+  }
+
+  // The frame texture: a new live state is built (and kept for the slider, and recorded);
+  // the frame is drawn again when what it shows changed.
+  bool draw_frame() {
+    if (!run_->has_solver()) return false;
+    const std::string state = frame_state();
+    if (state != shown_state_) {
+      shown_data_ = pictures_->build(*run_);
+      shown_state_ = state;
+      history_.offer(run_->time(), shown_data_);
+      outputs_.movie_frame(shown_data_);
+      ++drawn_;
+    }
+    const std::vector<Banner> over = banners();
+    std::string key = (replay_ >= 0 ? "replay " + std::to_string(replay_) : state);
+    for (const auto& b : over) key += "\n" + b.text;
+    if (key == shown_key_) return false;
+    shown_key_ = key;
+    const float width = float(frame_renderer_->width());
+    const render::Image& frame =
+        over.empty() ? frame_renderer_->render(drawn_data(), layout_)
+                     : frame_renderer_->render(drawn_data(), layout_, render::PointerInput{},
+                                               [&] { draw_banners(over, width); });
+    screen_.set_frame(frame);
+    return true;
+  }
+
+  // The panel's pointer: window pixels to the panel renderer's (scaled while resizing).
+  render::PointerInput panel_pointer(const bool pressed[3]) const {
+    render::PointerInput pointer;
+    int mx = 0, my = 0;  // SDL's window state, not the global one (frozen during a drag under Xvfb)
+    const Uint32 buttons = SDL_GetMouseState(&mx, &my);
+    const SDL_Rect& p = screen_layout_.panel;
+    pointer.x = float(mx - p.x) * float(panel_renderer_->width()) / float(std::max(p.w, 1));
+    pointer.y = float(my - p.y) * float(panel_renderer_->height()) / float(std::max(p.h, 1));
+    pointer.buttons[0] = pressed[0] || (buttons & SDL_BUTTON(SDL_BUTTON_LEFT));
+    pointer.buttons[1] = pressed[1] || (buttons & SDL_BUTTON(SDL_BUTTON_RIGHT));
+    pointer.buttons[2] = pressed[2] || (buttons & SDL_BUTTON(SDL_BUTTON_MIDDLE));
+    pointer.wheel = wheel_;
+    return pointer;
+  }
+
+  // One window update: events, console lines, layout, the control panel, the frame, present.
   void pump() {
     last_present_ = wall_seconds();  // frames are due 1/60 s after the start of the last one
-    render::PointerInput pointer;
     SDL_Event e;
     bool pressed[3] = {false, false, false};
     bool exposed = presented_ == 0;
+    wheel_ = 0;
     while (SDL_PollEvent(&e)) {
       if (e.type == SDL_QUIT) quit_ = true;
       if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) quit_ = true;
       if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_EXPOSED) exposed = true;
+      if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) {
+        resized_at_ = wall_seconds();
+        exposed = true;
+      }
       if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button >= 1 && e.button.button <= 3)
         pressed[e.button.button == SDL_BUTTON_LEFT ? 0 : e.button.button == SDL_BUTTON_RIGHT ? 1 : 2] = true;
-      if (e.type == SDL_MOUSEWHEEL) pointer.wheel += float(e.wheel.y);
-      if (e.type == SDL_KEYDOWN) key(e.key.keysym.sym);
+      if (e.type == SDL_MOUSEWHEEL) wheel_ += float(e.wheel.y);
+      if (e.type == SDL_KEYDOWN) act(key_action(e.key.keysym.sym));
     }
-    // The pointer from SDL's window state, not the global one (frozen during a drag under Xvfb).
-    int mx = 0, my = 0;
-    const Uint32 buttons = SDL_GetMouseState(&mx, &my);
-    pointer.x = float(mx - o_.width);
-    pointer.y = float(my);
-    pointer.buttons[0] = pressed[0] || (buttons & SDL_BUTTON(SDL_BUTTON_LEFT));
-    pointer.buttons[1] = pressed[1] || (buttons & SDL_BUTTON(SDL_BUTTON_RIGHT));
-    pointer.buttons[2] = pressed[2] || (buttons & SDL_BUTTON(SDL_BUTTON_MIDDLE));
     console_lines();
     echo_log();
+    fit();
 
     const double now = wall_seconds();
     while (frame_times_.size() > 1 && now - frame_times_.front() > 1.0) frame_times_.pop_front();
-    const render::Image& controls =
-        controls_renderer_.render(render::FrameData{}, render::Layout::Profiles, pointer,
+    bool changed = exposed || layout_changed_;
+    layout_changed_ = false;
+    if (screen_layout_.panel.w > 0) {
+      const render::Image& controls =
+          panel_renderer_->render(render::FrameData{}, render::Layout::Profiles, panel_pointer(pressed),
                                   [this] { controls_.draw(panel_state()); });
-    bool changed = exposed || controls.rgba != shown_controls_;
-    if (changed) {
-      SDL_UpdateTexture(controls_texture_, nullptr, controls.rgba.data(), controls_width_ * 4);
-      shown_controls_ = controls.rgba;
-    }
-    // The frame is drawn again only when the state changed (time, log, parameters, solver).
-    if (run_->has_solver()) {
-      const std::string state = frame_state();
-      if (state != shown_state_) {
-        shown_data_ = frame_data();
-        const render::Image& frame = frame_renderer_.render(shown_data_, layout_);
-        SDL_UpdateTexture(frame_texture_, nullptr, frame.rgba.data(), o_.width * 4);
-        shown_state_ = state;
-        ++drawn_;
+      if (controls.rgba != shown_controls_) {
+        screen_.set_panel(controls);
+        shown_controls_ = controls.rgba;
         changed = true;
-        if (movie_) movie_add(frame);
       }
     }
-    if (changed) {  // nothing new: the window keeps its pixels, no copy to the screen
-      SDL_RenderClear(sdl_);
-      const SDL_Rect frame_rect{0, 0, o_.width, o_.height};
-      const SDL_Rect controls_rect{o_.width, 0, controls_width_, o_.height};
-      SDL_RenderCopy(sdl_, frame_texture_, nullptr, &frame_rect);
-      SDL_RenderCopy(sdl_, controls_texture_, nullptr, &controls_rect);
-    }
-    if (png_requested_ && run_->has_solver()) write_picture(shown_frame());
+    changed = draw_frame() || changed;
+    if (png_requested_ && run_->has_solver()) png();
     png_requested_ = false;
-    if (!pending_snapshot_.empty()) snapshot();
-    if (changed) {
-      SDL_RenderPresent(sdl_);
+    if (snapshot_requested_) outputs_.snapshot(*run_);
+    snapshot_requested_ = false;
+    if (changed) {  // nothing new: the window keeps its pixels, no copy to the screen
+      screen_.present(screen_layout_);
       ++presented_;
       frame_times_.push_back(now);
     }
   }
 
-  void key(SDL_Keycode k) {
-    if (k == SDLK_ESCAPE || k == SDLK_q) quit_ = true;
-    else if (k == SDLK_SPACE) toggle_play();
-    else if (k == SDLK_PERIOD || k == SDLK_RIGHT) step_requested_ = true;
-    else if (k == SDLK_r) restart_ = true;
-    else if (k == SDLK_p) png_requested_ = true;
+  // The frame shown, without the banners, at the size shown.
+  void png() {
+    const double t = replay_ >= 0 ? history_.at(size_t(replay_)).t : run_->time();
+    outputs_.png(*run_, t, frame_renderer_->render(drawn_data(), layout_));
+    shown_key_.clear();  // the renderer's image was overwritten
+  }
+
+  void act(KeyAction a) {
+    switch (a) {
+      case KeyAction::Quit: quit_ = true; break;
+      case KeyAction::PlayPause: toggle_play(); break;
+      case KeyAction::Forward: replay_ >= 0 ? replay_step(+1) : void(step_requested_ = true); break;
+      case KeyAction::Back: replay_step(-1); break;
+      case KeyAction::First: replay(0); break;
+      case KeyAction::Live: live(); break;
+      case KeyAction::Restart: restart_ = true; break;
+      case KeyAction::Png: png_requested_ = true; break;
+      case KeyAction::LargeText: large_text_ = !large_text_; break;
+      case KeyAction::Units: toggle_units(); break;
+      case KeyAction::Panel: panel_hidden_ = !panel_hidden_; break;
+      case KeyAction::Fullscreen: screen_.toggle_fullscreen(); break;
+      case KeyAction::Dismiss: message_.clear(); break;
+      case KeyAction::None: break;
+    }
   }
   void toggle_play() {
+    if (replay_ >= 0) live();
+    message_.clear();
     playing_ = !playing_;
     reanchor();
   }
+  void toggle_units() {
+    physical_ = !physical_;
+    pictures_->set_physical_units(physical_);
+    shown_state_.clear();  // built again in the other units
+  }
+  // The time slider: an earlier frame (the run pauses), one frame back or on, live.
+  void replay(size_t i) {
+    if (history_.size() == 0) return;
+    replay_ = long(std::min(i, history_.size() - 1));
+    playing_ = false;
+  }
+  void replay_step(int d) {
+    if (history_.size() == 0) return;
+    long i = replay_;
+    if (i < 0) {  // from live: the last frame kept before the running state
+      if (d > 0) return;
+      i = long(history_.index_at_or_before(run_->time()));
+      if (history_.at(size_t(i)).t >= run_->time() - 1e-12 && i > 0) --i;
+      return replay(size_t(i));
+    }
+    if (i + d >= long(history_.size())) return live();
+    replay(size_t(std::max(0L, i + d)));
+  }
+  void live() { replay_ = -1; }
 
   // The control panel's view of the window, and what its widgets do here.
   PanelState panel_state() const {
     const double fps = frame_times_.size() > 1
                            ? (frame_times_.size() - 1) / (frame_times_.back() - frame_times_.front())
                            : 0.0;
-    return {*run_, fps, playing_, held_, bool(movie_), in_scene_, speed_};
+    return {*run_, fps, playing_, held_, outputs_.recording(), in_scene_, speed_,
+            physical_, large_text_, !message_.empty(), history_, replay_};
   }
   PanelActions panel_actions() {
     PanelActions a;
@@ -314,14 +436,19 @@ class View {
     a.step = [this] { step_requested_ = true; };
     a.restart = [this] { restart_ = true; };
     a.png = [this] { png_requested_ = true; };
-    a.snapshot = [this] { pending_snapshot_ = output_name("h5"); };
-    a.toggle_movie = [this] { movie_ ? stop_movie() : start_movie(); };
+    a.snapshot = [this] { snapshot_requested_ = true; };
+    a.toggle_movie = [this] { outputs_.recording() ? outputs_.stop_movie() : outputs_.start_movie(*run_); };
     a.set_speed = [this](double speed) {
       speed_ = speed;
       reanchor();
     };
     a.queue_line = [this](const std::string& line) { waiting_lines_.push_back(line); };
     a.set_parameter = [this](const ParamSpec& spec, double value) { set_parameter(spec, value); };
+    a.replay = [this](size_t i) { replay(i); };
+    a.live = [this] { live(); };
+    a.toggle_units = [this] { toggle_units(); };
+    a.toggle_large_text = [this] { large_text_ = !large_text_; };
+    a.dismiss = [this] { message_.clear(); };
     return a;
   }
 
@@ -349,16 +476,18 @@ class View {
     std::string error;
     if (!lua_->run_string(line, "=console", &error, true) &&
         error.find(kQuitSignal) == std::string::npos && error.find(kRestartSignal) == std::string::npos)
-      std::printf("error: %s\n", error.substr(0, error.find('\n')).c_str());
+      stop_message("error: " + error.substr(0, error.find('\n')));
     std::fflush(stdout);
   }
 
   // New log lines (parameter changes with their time, notes) also on standard output.
   void echo_log() {
     const auto& log = run_->log();
-    for (; logged_ < log.size(); ++logged_)
-      std::printf("log: t~ = %s: %s\n", short_number(log[logged_].t_tilde).c_str(),
-                  log[logged_].text.c_str());
+    for (; logged_ < log.size(); ++logged_) {
+      const double t = log[logged_].t_tilde;
+      const std::string when = physical_ ? time_text(t) : "t~ = " + short_number(t);
+      std::printf("log: %s: %s\n", when.c_str(), log[logged_].text.c_str());
+    }
     std::fflush(stdout);
   }
 
@@ -369,85 +498,18 @@ class View {
     if (lua_->run_string("set('" + spec.name + "', " + literal + ")", "=window", &error))
       window_values_[spec.name] = format_param_value(spec, value);
     else
-      std::printf("error: %s\n", error.substr(0, error.find('\n')).c_str());
-  }
-
-  std::string output_name(const std::string& extension) const {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "view_t%s.%s", io::time_label(run_->time()).c_str(), extension.c_str());
-    return (std::filesystem::path(o_.out_dir) / buf).string();
-  }
-
-  void write_picture(const render::Image& frame) {
-    const std::string path = output_name("png");
-    try {
-      render::write_png(path, frame);
-      run_->note("frame written to " + path);
-    } catch (const std::exception& e) {
-      std::printf("view: %s\n", e.what());
-    }
-  }
-
-  void snapshot() {
-    const std::string path = pending_snapshot_;
-    pending_snapshot_.clear();
-    if (!run_->has_solver()) return;
-    try {
-      run_->note("snapshot " + path);
-      run_->save_snapshot(path);
-    } catch (const std::exception& e) {
-      std::printf("view: %s\n", e.what());
-    }
-  }
-
-  void start_movie() {
-    const std::string path = output_name("mp4");
-    try {
-      movie_ = std::make_unique<render::MovieWriter>(path, o_.width, o_.height, render::MovieOptions{30});
-      run_->note("recording a movie to " + path);
-    } catch (const std::exception& e) {
-      std::printf("view: %s\n", e.what());
-    }
-  }
-  void movie_add(const render::Image& frame) {
-    try {
-      movie_->add(frame);
-    } catch (const std::exception& e) {
-      std::printf("view: %s; the movie stops\n", e.what());
-      movie_.reset();
-    }
-  }
-  void stop_movie() {
-    if (!movie_) return;
-    try {
-      movie_->finish();
-      std::printf("view: wrote a %d-frame movie to %s\n", movie_->frames(), movie_->path().c_str());
-    } catch (const std::exception& e) {
-      std::printf("view: %s\n", e.what());
-    }
-    movie_.reset();
-  }
-
-  void close_sdl() {
-    if (frame_texture_) SDL_DestroyTexture(frame_texture_);
-    if (controls_texture_) SDL_DestroyTexture(controls_texture_);
-    if (sdl_) SDL_DestroyRenderer(sdl_);
-    if (window_) SDL_DestroyWindow(window_);
-    frame_texture_ = controls_texture_ = nullptr;
-    sdl_ = nullptr;
-    window_ = nullptr;
-    SDL_Quit();
+      stop_message("error: " + error.substr(0, error.find('\n')));
   }
 
   ViewOptions o_;
   render::Layout layout_;
-  int controls_width_;
-  render::Renderer frame_renderer_, controls_renderer_;
+  Screen screen_;
+  ScreenLayout screen_layout_;
+  std::unique_ptr<render::Renderer> frame_renderer_, panel_renderer_;
+  float frame_scale_ = 1, panel_scale_ = 1;
   ControlsPanel controls_;
-  SDL_Window* window_ = nullptr;
-  SDL_Renderer* sdl_ = nullptr;
-  SDL_Texture* frame_texture_ = nullptr;
-  SDL_Texture* controls_texture_ = nullptr;
+  ViewOutputs outputs_;
+  FrameHistory history_;
 
   std::unique_ptr<Run> run_;
   std::unique_ptr<LuaSession> lua_;
@@ -455,18 +517,21 @@ class View {
   std::deque<std::string> waiting_lines_;  // typed, waiting for the view's own loop
   std::map<std::string, std::string> window_values_;  // parameters set in the window
   std::unique_ptr<RunPictures> pictures_;
-  render::FrameData shown_data_;  // what the frame on screen was drawn from
+  render::FrameData shown_data_;  // the live state's frame
   size_t logged_ = 0;
+  long replay_ = -1;              // the history frame shown, -1: live
+  std::string message_;           // the banner's stop or error message
 
   bool playing_ = true, step_requested_ = false, restart_ = false, quit_ = false;
-  bool in_scene_ = false, held_ = false, png_requested_ = false;
-  std::string pending_snapshot_, shown_state_;
+  bool in_scene_ = false, held_ = false, png_requested_ = false, snapshot_requested_ = false;
+  bool physical_ = false, large_text_ = false, panel_hidden_ = false, layout_changed_ = false;
+  std::string shown_state_, shown_key_;
   std::vector<uint8_t> shown_controls_;  // the control panel's pixels on screen
-  double speed_ = 1.0, anchor_wall_ = 0, anchor_time_ = 0, last_present_ = -1;
+  double speed_ = 1.0, anchor_wall_ = 0, anchor_time_ = 0, last_present_ = -1, resized_at_ = -1;
+  float wheel_ = 0;
   Clock::time_point started_;
   std::deque<double> frame_times_;
   long presented_ = 0, drawn_ = 0;  // frames shown; of them with a new state
-  std::unique_ptr<render::MovieWriter> movie_;
 };
 }  // namespace
 

@@ -26,14 +26,20 @@ void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::str
   add_set_option(app, o.sets);
   app.add_option("--out", o.out_dir, "folder for the scene's files")->type_name("DIR")
       ->capture_default_str();
-  app.add_option("--size", size, "window size in pixels, WxH (default 1280x720)")->type_name("WxH");
+  app.add_option("--size", size, "window size in pixels, WxH (default 1280x720, fits a 1280x800 "
+                 "projector; shrunk to the screen; resizable)")->type_name("WxH");
   std::string layouts;
   for (const auto& l : render::layout_names()) layouts += (layouts.empty() ? "" : ", ") + l;
   app.add_option("--layout", o.layout, "frame layout; allowed: " + layouts)
       ->check(app::one_of(render::layout_names()))->capture_default_str();
-  app.add_option("--units", units, "axis units: tilde or physical (AU, kg/m^3, nT, km/s)")
+  app.add_option("--units", units, "units of the axes, heads-up, times and log: tilde or physical "
+                 "(AU, kg/m^3, nT, km/s, yr)")
       ->check(app::one_of({"tilde", "physical"}))->capture_default_str();
   app.add_flag("--paused", o.start_paused, "start paused");
+  app.add_flag("--large-text", o.large_text, "text 1.5 times larger, for projectors (key t)");
+  app.add_flag("--offscreen", o.offscreen, "run without showing a window (no display needed; tests)");
+  app.add_option("--history-mb", o.history_mib, "memory for the time slider's earlier frames, MiB")
+      ->type_name("MIB")->check(number_in(1, 65536))->capture_default_str();
   const CLI::Validator real = number_in(-1e300, 1e300);
   app.add_option("--speed", o.speed, "simulated t~ per second of wall time (> 0)")
       ->type_name("T_PER_S")->check(real)->capture_default_str();
@@ -45,7 +51,8 @@ void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::str
       ->type_name("FILE.png");
   app.add_option("--dump-headless", o.dump_headless, "at the hold: the same state rendered "
                  "headlessly")->type_name("FILE.png");
-  app.add_flag("--print-controls", o.print_controls, "print the controls panel's sliders");
+  app.add_flag("--print-controls", o.print_controls, "print the controls panel's widgets and the "
+               "window's layout (tests)");
 }
 
 // After parsing: the checks that need all options, before a window opens.
@@ -75,6 +82,13 @@ int run_view(const ViewOptions& o) {
     return window::show(o);
   } catch (const UsageError&) {
     throw;
+  } catch (const window::NoDisplay& e) {
+    std::fprintf(stderr,
+                 "adlayer view: %s.\n  The window needs a display: run it on a desktop, over ssh -X, or "
+                 "under a virtual one (xvfb-run adlayer view ...);\n  --offscreen runs it without a "
+                 "window; headless frames: adlayer run SCENE (frame(), movie_start()).\n",
+                 e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "adlayer view: %s\n", e.what());
     return 1;
@@ -90,8 +104,9 @@ Runner define_view(CLI::App& app) {
 
 ADL_COMMAND("view",
             "[SCENE.lua] [--set NAME=VALUE]... [--out DIR] [--size WxH] [--layout NAME] "
-            "[--units tilde|physical] [--paused] [--speed T_PER_S] [--step T] [--hold-at T] "
-            "[--dump-frame FILE.png] [--dump-headless FILE.png] [--print-controls]",
-            "the scene live in a window (SDL2): play, pause, step, parameter sliders, PNG, movie",
+            "[--units tilde|physical] [--paused] [--large-text] [--offscreen] [--history-mb MIB] "
+            "[--speed T_PER_S] [--step T] [--hold-at T] [--dump-frame FILE.png] "
+            "[--dump-headless FILE.png] [--print-controls]",
+            "the scene live in a window (SDL2): play, pause, step, time slider, parameter sliders, PNG, movie",
             "  adlayer view fig2\n  adlayer view scenes/fig3.lua --layout particles --speed 0.5 --paused\n",
             define_view);

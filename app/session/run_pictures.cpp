@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/pictures/hud_units.hpp"
 #include "app/pictures/paper_figures.hpp"
 #include "app/pictures/profile_frames.hpp"
 #include "app/pictures/sph_frame.hpp"
@@ -29,6 +30,12 @@ render::Renderer& RunPictures::renderer() {
 }
 
 render::FrameData RunPictures::build(Run& run) {
+  render::FrameData f = build_frame(run);
+  if (physical_) hud_in_physical_units(f.hud, run.clock_units());
+  return f;
+}
+
+render::FrameData RunPictures::build_frame(Run& run) {
   Solver& s = run.solver();
   if (const auto* sph_solver = dynamic_cast<const sph::SphSolver*>(&s)) {
     std::vector<std::pair<std::string, Profile>> refs;

@@ -32,9 +32,11 @@ class RunPictures {
   bool recording() const;
   // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
   // view shows it too).
+  // With physical units the heads-up lines too (app/pictures/hud_units.hpp).
   render::FrameData build(Run& run);
 
  private:
+  render::FrameData build_frame(Run& run);
   render::Renderer& renderer();
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
