@@ -91,6 +91,18 @@ void ControlsPanel::report_control(const std::string& name) {
   std::fflush(stdout);
 }
 
+// A Lua literal of a parameter value, as the console would type it; numbers as strings,
+// so that the log shows them as written ("4.2e-35", not its 17 digits).
+std::string lua_literal(const ParamSpec& spec, double value) {
+  if (spec.kind == ParamKind::Boolean) return format_param_value(spec, value);
+  if (spec.kind != ParamKind::Real) return "'" + format_param_value(spec, value) + "'";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", value);  // short in the log, exact when it must be
+  const double shown = std::stod(buf);
+  if (shown < spec.min || shown > spec.max) std::snprintf(buf, sizeof buf, "%.17g", value);
+  return "'" + std::string(buf) + "'";
+}
+
 void ControlsPanel::place(int width, int height, int x_offset) {
   width_ = width, height_ = height, x_offset_ = x_offset;
   reported_.clear();  // moved: printed again

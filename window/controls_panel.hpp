@@ -26,6 +26,9 @@ struct PanelState {
   long replay;  // the history frame shown, -1: live
 };
 
+// A Lua literal of a slider's value for set(), as the console would type it.
+std::string lua_literal(const ParamSpec& spec, double value);
+
 // A time as the window shows it: "t~ = 0.3" or, in physical units, "t = 1.6e+04 yr".
 std::string shown_time(double t_tilde, const TildeUnits& clock, bool physical);
 

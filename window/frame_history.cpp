@@ -45,10 +45,14 @@ void FrameHistory::clear() {
   interval_ = first_interval_;
 }
 
+bool FrameHistory::due(double t) const {
+  // a time before the last (a new solver) or an interval after it (within a rounding)
+  return entries_.empty() || t < entries_.back().t || t >= entries_.back().t + interval_ * (1 - 1e-6);
+}
+
 void FrameHistory::offer(double t, const render::FrameData& frame) {
+  if (!due(t)) return;
   if (!entries_.empty() && t < entries_.back().t) clear();
-  // a frame is kept on the interval's grid (within a rounding of the step's time)
-  if (!entries_.empty() && t < entries_.back().t + interval_ * (1 - 1e-6)) return;
   const size_t b = frame_bytes(frame);
   entries_.push_back({t, frame, b});
   bytes_ += b;
@@ -67,6 +71,19 @@ void FrameHistory::thin_out() {
     }
   entries_ = std::move(kept);
   interval_ *= 2;
+}
+
+long FrameHistory::step(long from, int d, double live_t) const {
+  if (entries_.empty()) return -1;
+  const long n = long(entries_.size());
+  if (from < 0) {
+    if (d >= 0) return -1;
+    long i = long(index_at_or_before(live_t));
+    if (entries_[size_t(i)].t >= live_t - 1e-12 && i > 0) --i;  // the live state itself
+    return std::max(0L, i + d + 1);
+  }
+  if (from + d >= n) return -1;
+  return std::max(0L, from + d);
 }
 
 size_t FrameHistory::index_at_or_before(double t) const {

@@ -27,12 +27,17 @@ class FrameHistory {
   // Keeps the frame when it is at least `interval` after the last one kept; a time before
   // the last one (a new solver from t~ = 0) starts the history afresh.
   void offer(double t, const render::FrameData& frame);
+  // Whether offer(t, ...) would keep a frame (or start afresh).
+  bool due(double t) const;
   void clear();
 
   size_t size() const { return entries_.size(); }
   const Entry& at(size_t i) const { return entries_[i]; }
   // The index of the last frame at or before t (0 when all are later).
   size_t index_at_or_before(double t) const;
+  // The frame d frames on from frame `from` (-1: the running state at live_t, whose
+  // frame before is the last kept before live_t); -1 past the last one: live.
+  long step(long from, int d, double live_t) const;
   size_t bytes() const { return bytes_; }
   double interval() const { return interval_; }
   size_t byte_budget() const { return byte_budget_; }

@@ -22,6 +22,7 @@
 #include "window/screen.hpp"
 #include "window/view_keys.hpp"
 #include "window/view_outputs.hpp"
+#include "window/window_fit.hpp"
 
 namespace adl::window {
 namespace {
@@ -35,30 +36,12 @@ using Clock = std::chrono::steady_clock;
 const char* const kRestartSignal = "adlayer view: restart requested";
 const char* const kQuitSignal = "adlayer view: quit requested";
 constexpr double kFrameInterval = 1.0 / 60;  // the window shows at most 60 frames a second
-constexpr double kFrameAspect = 16.0 / 9;    // the frame's, as movies and `--frames`
 constexpr int kMovieWidth = 1280, kMovieHeight = 720;
-constexpr float kReadableScale = 0.8f;  // fonts never under 0.8 of their 720-row size (12 px labels)
-constexpr float kLargeText = 1.5f;      // --large-text, key t
-constexpr float kLargePanelText = 1.25f;
-constexpr int kPanelWidth = 360;        // the control panel at 720 rows, normal text
-constexpr float kPanelShare = 0.36f;    // of the window's width at most
 constexpr double kResizeSettle = 0.2;   // s: a resized window is drawn afresh once it settles
 constexpr size_t kHistoryFrames = 4096;  // the time slider's frames at most (and the byte budget)
 struct ViewSignal : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// A Lua literal of a parameter value, as the console would type it; numbers as strings,
-// so that the log shows them as written ("4.2e-35", not its 17 digits).
-std::string lua_literal(const ParamSpec& spec, double value) {
-  if (spec.kind == ParamKind::Boolean) return format_param_value(spec, value);
-  if (spec.kind != ParamKind::Real) return "'" + format_param_value(spec, value) + "'";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", value);  // short in the log, exact when it must be
-  const double shown = std::stod(buf);
-  if (shown < spec.min || shown > spec.max) std::snprintf(buf, sizeof buf, "%.17g", value);
-  return "'" + std::string(buf) + "'";
-}
 
 class View {
  public:
@@ -66,7 +49,8 @@ class View {
       : o_(o),
         layout_(render::parse_layout(o.layout)),
         screen_("adlayer view" + (o.scene.empty() ? "" : "  " + o.scene), o.width, o.height, o.offscreen),
-        controls_(kPanelWidth, o.height, 0, o.print_controls, panel_actions()),
+        fit_(o.print_controls),
+        controls_(0, 0, 0, o.print_controls, panel_actions()),
         outputs_(o.out_dir, kMovieWidth, kMovieHeight, layout_),
         history_(size_t(o.history_mib * 1048576.0), kHistoryFrames, o.step) {
     playing_ = !o.start_paused;
@@ -122,6 +106,7 @@ class View {
     pictures_ = std::make_unique<RunPictures>();
     pictures_->set_physical_units(physical_);
     shown_state_.clear();
+    drawn_state_.clear();
     history_.clear();
     replay_ = -1;
     message_.clear();
@@ -165,6 +150,7 @@ class View {
   // Every step of t~: keeps the simulated time at speed x wall time, shows frames (at most
   // ~60 per second while computing), waits while paused, throws to restart or quit.
   void on_step() {
+    keep_for_history();
     if (o_.hold_at >= 0 && !held_ && run_->time() >= o_.hold_at - 1e-9) hold();
     while (true) {
       const bool behind = playing_ && run_->time() < target_time();
@@ -192,20 +178,17 @@ class View {
     held_ = true;
     pump();  // the frame of this state, on screen
     if (!o_.dump_frame.empty()) {
-      render::write_png(o_.dump_frame, screen_.read_back(screen_layout_.frame));
+      render::write_png(o_.dump_frame, screen_.read_back(fit_.layout().frame));
       std::printf("view: wrote the shown frame to %s\n", o_.dump_frame.c_str());
     }
     if (!o_.dump_headless.empty()) {
       render::RendererOptions options;
-      options.text_scale = frame_scale_;
-      render::Renderer headless(frame_renderer_->width(), frame_renderer_->height(), options);
+      options.text_scale = fit_.frame_text_scale();
+      render::Renderer headless(fit_.frame().width(), fit_.frame().height(), options);
       render::write_png(o_.dump_headless, headless.render(shown_data_, layout_));
       std::printf("view: wrote the headless frame to %s\n", o_.dump_headless.c_str());
     }
-    // What the frame says, for tests and demonstrations: its title, axes and heads-up lines.
-    std::printf("view: frame %s\n", shown_data_.title.c_str());
-    for (const auto& p : shown_data_.panels) std::printf("view: axes %s | %s\n", p.x.title.c_str(), p.y.title.c_str());
-    for (const auto& h : shown_data_.hud) std::printf("view: hud %s = %s\n", h.key.c_str(), h.value.c_str());
+    print_frame_text(shown_data_);
     std::printf("view: held at t~ = %g\n", run_->time());
     std::fflush(stdout);
   }
@@ -219,45 +202,15 @@ class View {
     return key;
   }
 
-  // The text scale of a renderer `rows` high: large text, and never under readable.
-  float text_scale(int rows, float large = kLargeText) const {
-    return std::max(large_text_ ? large : 1.0f, kReadableScale * 720.0f / float(std::max(rows, 1)));
-  }
-  // The panel's: larger text there too, less so (the frame is what the audience reads).
-  float panel_text_scale(int rows) const { return text_scale(rows, kLargePanelText); }
-  // The window's layout for its size; the renderers drawn afresh at the new sizes once a
-  // resize has settled (meanwhile the shown pixels are scaled).
+  // The layout for the window's size; the renderers drawn afresh once a resize settles.
   void fit() {
-    const int w = screen_.width(), h = screen_.height();
-    const int panel = panel_hidden_ ? 0
-        : std::min(int(std::lround(kPanelWidth * h / 720.0f * panel_text_scale(h))), int(w * kPanelShare));
-    screen_layout_ = layout_screen(w, h, panel, kFrameAspect);
-    const SDL_Rect& f = screen_layout_.frame;
-    const SDL_Rect& p = screen_layout_.panel;
     const bool settled = wall_seconds() - resized_at_ >= kResizeSettle;
-    const auto differs = [](const std::unique_ptr<render::Renderer>& r, const SDL_Rect& rect) {
-      return !r || r->width() != rect.w || r->height() != rect.h;
-    };
-    bool refitted = false;
-    if (!frame_renderer_ || (settled && (differs(frame_renderer_, f) || frame_scale_ != text_scale(f.h)))) {
-      render::RendererOptions options;
-      options.text_scale = frame_scale_ = text_scale(f.h);
-      frame_renderer_ = std::make_unique<render::Renderer>(f.w, f.h, options);
-      shown_key_.clear();
-      refitted = true;
-    }
-    if (p.w > 0 && (!panel_renderer_ || (settled && (differs(panel_renderer_, p) || panel_scale_ != panel_text_scale(p.h))))) {
-      render::RendererOptions options;
-      options.text_scale = panel_scale_ = panel_text_scale(p.h);
-      panel_renderer_ = std::make_unique<render::Renderer>(p.w, p.h, options);
-      controls_.place(p.w, p.h, p.x);
-      shown_controls_.clear();
-      refitted = true;
-    }
-    if (refitted && o_.print_controls)
-      std::printf("layout window %d %d frame %d %d %d %d panel %d %d %d %d text %.3g\n", w, h, f.x, f.y,
-                  f.w, f.h, p.x, p.y, p.w, p.h, frame_scale_);
-    if (refitted) layout_changed_ = true;
+    if (!fit_.fit(screen_.width(), screen_.height(), !panel_hidden_, large_text_, settled)) return;
+    const SDL_Rect& p = fit_.layout().panel;
+    controls_.place(p.w, p.h, p.x);
+    shown_key_.clear();
+    shown_controls_.clear();
+    layout_changed_ = true;
   }
 
   std::vector<Banner> banners() const {
@@ -271,6 +224,19 @@ class View {
                        ".  Arrows step, End or Play: live"});
     return b;
   }
+  // The frame of the running state, built once per state.
+  const render::FrameData& live_data() {
+    const std::string state = frame_state();
+    if (state != shown_state_) {
+      shown_data_ = pictures_->build(*run_);
+      shown_state_ = state;
+    }
+    return shown_data_;
+  }
+  // Each step's frame kept for the time slider, when it is due (FrameHistory's interval).
+  void keep_for_history() {
+    if (history_.due(run_->time())) history_.offer(run_->time(), live_data());
+  }
   const render::FrameData& drawn_data() const {
     return replay_ >= 0 ? history_.at(size_t(replay_)).frame : shown_data_;
   }
@@ -280,10 +246,10 @@ class View {
   bool draw_frame() {
     if (!run_->has_solver()) return false;
     const std::string state = frame_state();
-    if (state != shown_state_) {
-      shown_data_ = pictures_->build(*run_);
-      shown_state_ = state;
-      history_.offer(run_->time(), shown_data_);
+    if (state != drawn_state_) {
+      keep_for_history();  // the first state too
+      live_data();
+      drawn_state_ = state;
       outputs_.movie_frame(shown_data_);
       ++drawn_;
     }
@@ -292,10 +258,10 @@ class View {
     for (const auto& b : over) key += "\n" + b.text;
     if (key == shown_key_) return false;
     shown_key_ = key;
-    const float width = float(frame_renderer_->width());
+    const float width = float(fit_.frame().width());
     const render::Image& frame =
-        over.empty() ? frame_renderer_->render(drawn_data(), layout_)
-                     : frame_renderer_->render(drawn_data(), layout_, render::PointerInput{},
+        over.empty() ? fit_.frame().render(drawn_data(), layout_)
+                     : fit_.frame().render(drawn_data(), layout_, render::PointerInput{},
                                                [&] { draw_banners(over, width); });
     screen_.set_frame(frame);
     return true;
@@ -306,9 +272,9 @@ class View {
     render::PointerInput pointer;
     int mx = 0, my = 0;  // SDL's window state, not the global one (frozen during a drag under Xvfb)
     const Uint32 buttons = SDL_GetMouseState(&mx, &my);
-    const SDL_Rect& p = screen_layout_.panel;
-    pointer.x = float(mx - p.x) * float(panel_renderer_->width()) / float(std::max(p.w, 1));
-    pointer.y = float(my - p.y) * float(panel_renderer_->height()) / float(std::max(p.h, 1));
+    const SDL_Rect& p = fit_.layout().panel;
+    pointer.x = float(mx - p.x) * float(fit_.panel().width()) / float(std::max(p.w, 1));
+    pointer.y = float(my - p.y) * float(fit_.panel().height()) / float(std::max(p.h, 1));
     pointer.buttons[0] = pressed[0] || (buttons & SDL_BUTTON(SDL_BUTTON_LEFT));
     pointer.buttons[1] = pressed[1] || (buttons & SDL_BUTTON(SDL_BUTTON_RIGHT));
     pointer.buttons[2] = pressed[2] || (buttons & SDL_BUTTON(SDL_BUTTON_MIDDLE));
@@ -344,9 +310,9 @@ class View {
     while (frame_times_.size() > 1 && now - frame_times_.front() > 1.0) frame_times_.pop_front();
     bool changed = exposed || layout_changed_;
     layout_changed_ = false;
-    if (screen_layout_.panel.w > 0) {
+    if (fit_.has_panel()) {
       const render::Image& controls =
-          panel_renderer_->render(render::FrameData{}, render::Layout::Profiles, panel_pointer(pressed),
+          fit_.panel().render(render::FrameData{}, render::Layout::Profiles, panel_pointer(pressed),
                                   [this] { controls_.draw(panel_state()); });
       if (controls.rgba != shown_controls_) {
         screen_.set_panel(controls);
@@ -360,7 +326,7 @@ class View {
     if (snapshot_requested_) outputs_.snapshot(*run_);
     snapshot_requested_ = false;
     if (changed) {  // nothing new: the window keeps its pixels, no copy to the screen
-      screen_.present(screen_layout_);
+      screen_.present(fit_.layout());
       ++presented_;
       frame_times_.push_back(now);
     }
@@ -369,7 +335,7 @@ class View {
   // The frame shown, without the banners, at the size shown.
   void png() {
     const double t = replay_ >= 0 ? history_.at(size_t(replay_)).t : run_->time();
-    outputs_.png(*run_, t, frame_renderer_->render(drawn_data(), layout_));
+    outputs_.png(*run_, t, fit_.frame().render(drawn_data(), layout_));
     shown_key_.clear();  // the renderer's image was overwritten
   }
 
@@ -401,6 +367,7 @@ class View {
     physical_ = !physical_;
     pictures_->set_physical_units(physical_);
     shown_state_.clear();  // built again in the other units
+    drawn_state_.clear();
   }
   // The time slider: an earlier frame (the run pauses), one frame back or on, live.
   void replay(size_t i) {
@@ -409,16 +376,8 @@ class View {
     playing_ = false;
   }
   void replay_step(int d) {
-    if (history_.size() == 0) return;
-    long i = replay_;
-    if (i < 0) {  // from live: the last frame kept before the running state
-      if (d > 0) return;
-      i = long(history_.index_at_or_before(run_->time()));
-      if (history_.at(size_t(i)).t >= run_->time() - 1e-12 && i > 0) --i;
-      return replay(size_t(i));
-    }
-    if (i + d >= long(history_.size())) return live();
-    replay(size_t(std::max(0L, i + d)));
+    const long i = history_.step(replay_, d, run_->time());
+    i < 0 ? live() : replay(size_t(i));
   }
   void live() { replay_ = -1; }
 
@@ -504,9 +463,7 @@ class View {
   ViewOptions o_;
   render::Layout layout_;
   Screen screen_;
-  ScreenLayout screen_layout_;
-  std::unique_ptr<render::Renderer> frame_renderer_, panel_renderer_;
-  float frame_scale_ = 1, panel_scale_ = 1;
+  WindowFit fit_;
   ControlsPanel controls_;
   ViewOutputs outputs_;
   FrameHistory history_;
@@ -525,7 +482,7 @@ class View {
   bool playing_ = true, step_requested_ = false, restart_ = false, quit_ = false;
   bool in_scene_ = false, held_ = false, png_requested_ = false, snapshot_requested_ = false;
   bool physical_ = false, large_text_ = false, panel_hidden_ = false, layout_changed_ = false;
-  std::string shown_state_, shown_key_;
+  std::string shown_state_, drawn_state_, shown_key_;  // of shown_data_, of the drawn live frame
   std::vector<uint8_t> shown_controls_;  // the control panel's pixels on screen
   double speed_ = 1.0, anchor_wall_ = 0, anchor_time_ = 0, last_present_ = -1, resized_at_ = -1;
   float wheel_ = 0;

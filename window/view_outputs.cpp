@@ -7,6 +7,12 @@
 
 namespace adl::window {
 
+void print_frame_text(const render::FrameData& f) {
+  std::printf("view: frame %s\n", f.title.c_str());
+  for (const auto& p : f.panels) std::printf("view: axes %s | %s\n", p.x.title.c_str(), p.y.title.c_str());
+  for (const auto& h : f.hud) std::printf("view: hud %s = %s\n", h.key.c_str(), h.value.c_str());
+}
+
 ViewOutputs::ViewOutputs(std::string out_dir, int movie_width, int movie_height, render::Layout layout)
     : out_dir_(std::move(out_dir)), movie_width_(movie_width), movie_height_(movie_height), layout_(layout) {}
 ViewOutputs::~ViewOutputs() { stop_movie(); }

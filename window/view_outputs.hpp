@@ -10,6 +10,10 @@
 
 namespace adl::window {
 
+// What the frame says, on standard output (tests, demonstrations): "view: frame TITLE",
+// "view: axes X | Y" per panel, "view: hud KEY = VALUE" per heads-up line.
+void print_frame_text(const render::FrameData& frame);
+
 class ViewOutputs {
  public:
   ViewOutputs(std::string out_dir, int movie_width, int movie_height, render::Layout layout);

@@ -2,141 +2,11 @@
 // the logged set() path, the frame then differs from an untouched run, the window closes
 // cleanly on Escape, and the frame shown is byte for byte the headless frame.
 // Skipped (with the reason) without Xvfb or xdotool, or when adlayer has no SDL2.
-#include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
-#include <string>
-#include <thread>
-
+#include "tests/app/test_view_harness.hpp"
 #include "tests/run_binary.hpp"
 
-namespace fs = std::filesystem;
-
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool have_program(const std::string& name) {
-  return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-}
-
-std::string command_output(const std::string& cmd) { return adl::testing::run_command(cmd).output; }
-
-// A child process running `command` with sh, output to a file, stdin from /dev/null.
-class Process {
- public:
-  Process(const std::string& command, const fs::path& output, const std::string& display) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      setenv("DISPLAY", display.c_str(), 1);
-      const std::string line = "exec " + command + " > '" + output.string() + "' 2>&1 < /dev/null";
-      execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {  // asked first, so that Xvfb removes its lock file
-      kill(pid_, SIGTERM);
-      if (wait(3) < 0) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-      }
-    }
-  }
-  // The exit status, or -1 when it is still running after `seconds`.
-  int wait(double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-};
-
-// Waits until the file's text matches `pattern`; returns the match (empty on time-out).
-std::smatch wait_for(const fs::path& file, const std::string& pattern, std::string& text,
-                     double seconds = 20) {
-  const std::regex re(pattern);
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  std::smatch m;
-  while (std::chrono::steady_clock::now() < end) {
-    text = read_file(file);
-    if (std::regex_search(text, m, re)) return m;
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  }
-  return std::smatch();
-}
-
-class ViewTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    if (!have_program("Xvfb") || !have_program("xdotool")) {
-      skip_reason_ = "Xvfb or xdotool is not installed (apt-get install xvfb xdotool)";
-      return;
-    }
-    const std::string probe = command_output(std::string(ADL_BINARY) + " view --no-such-option");
-    if (probe.find("built without SDL2") != std::string::npos) {
-      skip_reason_ = "adlayer was built without SDL2 (libsdl2-dev)";
-      return;
-    }
-    display_ = ":" + std::to_string(90 + getpid() % 500);
-    xvfb_ = new Process("Xvfb " + display_ + " -screen 0 1920x1080x24 -nolisten tcp",
-                        fs::temp_directory_path() / "adlayer_test_view_xvfb.log", display_);
-    for (int i = 0; i < 100; ++i) {  // until the server answers
-      if (std::system(("DISPLAY=" + display_ + " xdotool getdisplaygeometry > /dev/null 2>&1").c_str()) == 0)
-        return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    skip_reason_ = "Xvfb did not start on " + display_;
-  }
-  static void TearDownTestSuite() {
-    delete xvfb_;
-    xvfb_ = nullptr;
-  }
-  void SetUp() override {
-    if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
-    dir_ = fs::temp_directory_path() /
-           ("adlayer_test_view_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  std::string view_command(const std::string& options) const {
-    return std::string(ADL_BINARY) + " view " + ADL_SOURCE_DIR + "/scenes/fig2.lua --out '" +
-           dir_.string() + "' --speed 20 " + options;
-  }
-  void xdotool(const std::string& args) const {
-    ASSERT_EQ(std::system(("DISPLAY=" + display_ + " xdotool " + args).c_str()), 0) << args;
-  }
-  // Escape with the pointer over the window (no window manager: the focus follows it).
-  void close_window() const { xdotool("mousemove 200 200 sleep 0.1 key Escape"); }
-
-  static inline std::string skip_reason_, display_;
-  static inline Process* xvfb_ = nullptr;
-  fs::path dir_;
-};
+using namespace adl::view_testing;
 
 TEST_F(ViewTest, ShownFrameIsTheHeadlessFrame) {
   const fs::path out = dir_ / "out.txt";
@@ -175,8 +45,7 @@ TEST_F(ViewTest, SliderDragChangesParameterLogsItAndChangesTheFrame) {
   const int x0 = std::stoi(c[1]), y0 = std::stoi(c[2]), x1 = std::stoi(c[3]), y1 = std::stoi(c[4]);
   const int y = (y0 + y1) / 2;
   // Window coordinates: moves relative to the window.
-  std::string window = command_output("DISPLAY=" + display_ + " xdotool search --name 'adlayer view'");
-  window = window.substr(0, window.find('\n'));
+  const std::string window = window_id();
   ASSERT_FALSE(window.empty());
   const std::string move = "mousemove --window " + window + " ";
   xdotool(move + std::to_string(x0 + 3) + " " + std::to_string(y) + " sleep 0.1 mousedown 1");
