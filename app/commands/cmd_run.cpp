@@ -30,9 +30,11 @@ struct SceneOptions {
   std::vector<std::string> sets;
 };
 
+}  // namespace
+
 // A scene by its path, or by its name in the scenes/ folder (of the working folder, or the
 // shipped one next to the program's build folder), with or without ".lua".
-std::string find_scene(const std::string& name) {
+std::string adl::app::find_scene(const std::string& name) {
   namespace fs = std::filesystem;
   if (fs::exists(name)) return name;
   std::vector<fs::path> folders{"scenes"};
@@ -45,6 +47,10 @@ std::string find_scene(const std::string& name) {
   throw UsageError("scene file '" + name + "' does not exist (here or in scenes/; `ls scenes` lists "
                    "the shipped ones)");
 }
+
+namespace {
+using namespace adl;
+using namespace adl::app;
 
 // The scene's options; `run` also takes --quiet.
 void add_scene_options(CLI::App& app, SceneOptions& o, bool is_run) {

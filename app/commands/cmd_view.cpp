@@ -22,7 +22,8 @@ using namespace adl::app;
 using window::ViewOptions;
 
 void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::string& units) {
-  app.add_option("scene", o.scene, "a Lua scene to run in the window")->type_name("SCENE.lua");
+  app.add_option("scene", o.scene, "a Lua scene to run in the window: a path, or a name in scenes/ "
+                 "(e.g. teaching)")->type_name("SCENE.lua");
   add_set_option(app, o.sets);
   app.add_option("--out", o.out_dir, "folder for the scene's files")->type_name("DIR")
       ->capture_default_str();
@@ -70,8 +71,7 @@ ViewOptions resolve(ViewOptions o, const std::string& size, const std::string& u
       throw UsageError(std::string("--set: ") + e.what());
     }
   }
-  if (!o.scene.empty() && !std::filesystem::exists(o.scene))
-    throw UsageError("scene file '" + o.scene + "' does not exist (scenes are in scenes/)");
+  if (!o.scene.empty()) o.scene = find_scene(o.scene);  // a path, or a name in scenes/
   render::parse_layout(o.layout);  // throws the list of layouts
   return o;
 }
@@ -108,5 +108,6 @@ ADL_COMMAND("view",
             "[--speed T_PER_S] [--step T] [--hold-at T] [--dump-frame FILE.png] "
             "[--dump-headless FILE.png] [--print-controls]",
             "the scene live in a window (SDL2): play, pause, step, time slider, parameter sliders, PNG, movie",
-            "  adlayer view fig2\n  adlayer view scenes/fig3.lua --layout particles --speed 0.5 --paused\n",
+            "  adlayer view teaching --large-text --speed 0.05 --paused --out out/lecture\n"
+            "  adlayer view scenes/fig3.lua --layout particles --speed 0.5 --paused\n",
             define_view);

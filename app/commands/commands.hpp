@@ -32,6 +32,9 @@ struct CommandRegistration {
 // Parses args (without the program and command names) for `c` with CLI11 and runs it: the
 // exit status (0; 1 a failed run or output; 2 a usage error, with the message on stderr).
 int dispatch(const Command& c, const std::vector<std::string>& args, const std::string& command_line);
+// A scene by its path, or by its name in scenes/ (of the working folder or the shipped one),
+// with or without ".lua" (run, console, view); throws UsageError naming it.
+std::string find_scene(const std::string& name);
 // `adlayer --version`: version, git commit, build type and the libraries' versions.
 std::string version_text();
 
