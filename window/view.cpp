@@ -189,6 +189,8 @@ class View {
       std::printf("view: wrote the headless frame to %s\n", o_.dump_headless.c_str());
     }
     print_frame_text(shown_data_);
+    std::printf("view: %zu frames kept for the slider, one every %g t~, %.2f MiB\n", history_.size(),
+                history_.interval(), history_.bytes() / 1048576.0);
     std::printf("view: held at t~ = %g\n", run_->time());
     std::fflush(stdout);
   }
@@ -366,8 +368,9 @@ class View {
   void toggle_units() {
     physical_ = !physical_;
     pictures_->set_physical_units(physical_);
-    shown_state_.clear();  // built again in the other units
+    shown_state_.clear();  // built again in the other units, and drawn
     drawn_state_.clear();
+    shown_key_.clear();
   }
   // The time slider: an earlier frame (the run pauses), one frame back or on, live.
   void replay(size_t i) {

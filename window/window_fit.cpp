@@ -8,8 +8,8 @@ namespace adl::window {
 namespace {
 constexpr double kFrameAspect = 16.0 / 9;  // the frame's, as movies and `--frames`
 constexpr float kReadableScale = 0.8f;     // fonts never under 0.8 of their 720-row size (12 px labels)
-constexpr float kLargeText = 1.5f;         // --large-text, key t
-constexpr float kLargePanelText = 1.25f;   // the panel's (the frame is what the audience reads)
+constexpr float kLargeText = 1.3f;         // --large-text, key t (more crowds the full layout)
+constexpr float kLargePanelText = 1.2f;    // the panel's (the frame is what the audience reads)
 constexpr int kPanelWidth = 360;           // the control panel at 720 rows, normal text
 constexpr float kPanelShare = 0.36f;       // of the window's width at most
 
