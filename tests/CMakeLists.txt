@@ -31,6 +31,9 @@ adl_add_tests(linear adl_linear)
 adl_add_tests(render "adl_core;adl_render")
 target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
 adl_add_tests(app adl_solver)
+if(TARGET adl_window)
+  target_link_libraries(test_view_history PRIVATE adl_window)  # window/frame_history.cpp
+endif()
 # Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
 target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)
 
