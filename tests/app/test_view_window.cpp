@@ -119,7 +119,7 @@ TEST_F(ViewTest, TextStaysReadableAndLargeTextGrowsIt) {
     large = last_layout(out, "(1280) (720)").text;
   }
   EXPECT_NEAR(normal, std::max(1.0, 0.8 * 720 / normal_layout.frame.h), 1e-4);  // the frame's own size, or readable
-  EXPECT_NEAR(large, 1.5, 1e-4);
+  EXPECT_NEAR(large, 1.3, 1e-4);  // window/window_fit.cpp kLargeText
   close_window();
   ASSERT_EQ(view.wait(15), 0) << read_file(out);
 }
