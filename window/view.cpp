@@ -269,21 +269,6 @@ class View {
     return true;
   }
 
-  // The panel's pointer: window pixels to the panel renderer's (scaled while resizing).
-  render::PointerInput panel_pointer(const bool pressed[3]) const {
-    render::PointerInput pointer;
-    int mx = 0, my = 0;  // SDL's window state, not the global one (frozen during a drag under Xvfb)
-    const Uint32 buttons = SDL_GetMouseState(&mx, &my);
-    const SDL_Rect& p = fit_.layout().panel;
-    pointer.x = float(mx - p.x) * float(fit_.panel().width()) / float(std::max(p.w, 1));
-    pointer.y = float(my - p.y) * float(fit_.panel().height()) / float(std::max(p.h, 1));
-    pointer.buttons[0] = pressed[0] || (buttons & SDL_BUTTON(SDL_BUTTON_LEFT));
-    pointer.buttons[1] = pressed[1] || (buttons & SDL_BUTTON(SDL_BUTTON_RIGHT));
-    pointer.buttons[2] = pressed[2] || (buttons & SDL_BUTTON(SDL_BUTTON_MIDDLE));
-    pointer.wheel = wheel_;
-    return pointer;
-  }
-
   // One window update: events, console lines, layout, the control panel, the frame, present.
   void pump() {
     last_present_ = wall_seconds();  // frames are due 1/60 s after the start of the last one
@@ -314,7 +299,7 @@ class View {
     layout_changed_ = false;
     if (fit_.has_panel()) {
       const render::Image& controls =
-          fit_.panel().render(render::FrameData{}, render::Layout::Profiles, panel_pointer(pressed),
+          fit_.panel().render(render::FrameData{}, render::Layout::Profiles, fit_.panel_pointer(pressed, wheel_),
                                   [this] { controls_.draw(panel_state()); });
       if (controls.rgba != shown_controls_) {
         screen_.set_panel(controls);

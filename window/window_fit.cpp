@@ -22,6 +22,20 @@ float WindowFit::text_scale(int rows, float large) const {
   return std::max(large_text_ ? large : 1.0f, kReadableScale * 720.0f / float(std::max(rows, 1)));
 }
 
+render::PointerInput WindowFit::panel_pointer(const bool pressed[3], float wheel) const {
+  render::PointerInput pointer;
+  int mx = 0, my = 0;
+  const Uint32 buttons = SDL_GetMouseState(&mx, &my);
+  const SDL_Rect& p = layout_.panel;
+  pointer.x = float(mx - p.x) * float(panel_->width()) / float(std::max(p.w, 1));
+  pointer.y = float(my - p.y) * float(panel_->height()) / float(std::max(p.h, 1));
+  pointer.buttons[0] = pressed[0] || (buttons & SDL_BUTTON(SDL_BUTTON_LEFT));
+  pointer.buttons[1] = pressed[1] || (buttons & SDL_BUTTON(SDL_BUTTON_RIGHT));
+  pointer.buttons[2] = pressed[2] || (buttons & SDL_BUTTON(SDL_BUTTON_MIDDLE));
+  pointer.wheel = wheel;
+  return pointer;
+}
+
 bool WindowFit::fit(int w, int h, bool panel_shown, bool large_text, bool settled) {
   large_text_ = large_text;
   const int panel = !panel_shown ? 0

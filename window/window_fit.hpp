@@ -23,6 +23,10 @@ class WindowFit {
   const render::Renderer& panel() const { return *panel_; }
   bool has_panel() const { return layout_.panel.w > 0 && panel_; }
   float frame_text_scale() const { return frame_scale_; }
+  // The pointer in the panel renderer's pixels (scaled while a resize settles), from SDL's
+  // window state (not the global one: frozen during a drag under Xvfb); `pressed`: buttons
+  // pressed since the last update (left, right, middle).
+  render::PointerInput panel_pointer(const bool pressed[3], float wheel) const;
 
  private:
   float text_scale(int rows, float large) const;
