@@ -28,7 +28,7 @@ struct ViewOptions {
   std::string dump_frame;    // at the hold: the window's frame pixels, read back from SDL
   std::string dump_headless; // at the hold: the same state rendered headlessly
   bool print_controls = false;  // also the layout after each resize
-  bool large_text = false;      // projectors: text 1.5 times larger (key t)
+  bool large_text = false;      // projectors: text 1.3 times larger (key t)
   bool offscreen = false;       // SDL's offscreen driver: no window shown (tests)
   double history_mib = 256;     // the time slider's frames: at most this much memory
 };

@@ -37,7 +37,7 @@ void add_view_options(CLI::App& app, ViewOptions& o, std::string& size, std::str
                  "(AU, kg/m^3, nT, km/s, yr)")
       ->check(app::one_of({"tilde", "physical"}))->capture_default_str();
   app.add_flag("--paused", o.start_paused, "start paused");
-  app.add_flag("--large-text", o.large_text, "text 1.5 times larger, for projectors (key t)");
+  app.add_flag("--large-text", o.large_text, "text 1.3 times larger, for projectors (key t)");
   app.add_flag("--offscreen", o.offscreen, "run without showing a window (no display needed; tests)");
   app.add_option("--history-mb", o.history_mib, "memory for the time slider's earlier frames, MiB")
       ->type_name("MIB")->check(number_in(1, 65536))->capture_default_str();
