@@ -163,7 +163,7 @@ TEST_F(ViewTest, StopIsShownInABannerOverTheFrame) {
   std::smatch m = wait_for(out, layout_pattern("(\\d+) (\\d+)"), text);
   ASSERT_FALSE(m.empty()) << text;
   const Layout l = parse_layout(m);
-  ASSERT_FALSE(wait_for(out, "view: the run stopped at t~ = [^\n]*the layer is collapsing", text, 60).empty()) << text;
+  ASSERT_FALSE(wait_for(out, "view: the run stopped at t~ = [^\n]*sph_min_dt_ratio = 0.9", text, 60).empty()) << text;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const WindowGeometry g = window_geometry();
   Pixels screen = screenshot("banner");
