@@ -30,6 +30,7 @@ adl_add_tests(sph2d "adl_sph2d;adl_sph;adl_linear")  # the 2D layer against 1D a
 adl_add_tests(linear adl_linear)
 adl_add_tests(render "adl_core;adl_render")
 target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
+target_link_libraries(test_render_escape PRIVATE adl_pictures)  # app/pictures/ (the ion tracker)
 adl_add_tests(app adl_solver)
 if(TARGET adl_window)
   target_link_libraries(test_view_history PRIVATE adl_window)  # window/frame_history.cpp

@@ -12,7 +12,7 @@
 
 namespace adl::app {
 
-class ParticleTrails;
+class IonTracker;
 
 class RunPictures {
  public:
@@ -34,6 +34,9 @@ class RunPictures {
   // view shows it too).
   // With physical units the heads-up lines too (app/pictures/hud_units.hpp).
   render::FrameData build(Run& run);
+  // The SPH frames' ion tracker (trails, escaped ions, the followed ion); its state-change
+  // messages go to the run's log as frames are built.
+  IonTracker& tracker();
 
  private:
   render::FrameData build_frame(Run& run);
@@ -43,7 +46,7 @@ class RunPictures {
   render::Layout movie_layout_ = render::Layout::Profiles;
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
-  std::unique_ptr<ParticleTrails> trails_;
+  std::unique_ptr<IonTracker> trails_;  // the SPH frames' ion tracker
 };
 
 }  // namespace adl::app
