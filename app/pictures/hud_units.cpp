@@ -37,11 +37,32 @@ Shown display_unit(const io::Quantity& q) {
   return {NAN, ""};
 }
 
-// The file table's name of a heads-up key (the solvers' diagnostics).
-std::string table_name(const std::string& key) {
+// The file table's name of a heads-up key (the solvers' diagnostics; the key's markup
+// escapes, "B\_c", removed).
+std::string table_name(const std::string& escaped) {
+  std::string key;
+  for (char c : escaped)
+    if (c != '\\') key += c;
   if (key == "com_z") return "com_z_tilde";
   if (key.rfind("dt_", 0) == 0) return "dt_tilde";  // the step limits (dt_sound, ...)
   return key;
+}
+
+// Each number of a text (words between them kept) times the factor, with the unit after it.
+std::string numbers_converted(const std::string& text, const Shown& s) {
+  std::string out, word;
+  const auto flush = [&] {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    out += !word.empty() && *end == '\0' ? short_number(v * s.factor, 5) + " " + s.unit : word;
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ') flush(), out += c;
+    else word += c;
+  }
+  flush();
+  return out;
 }
 
 }  // namespace
@@ -58,6 +79,8 @@ void hud_in_physical_units(std::vector<render::HudLine>& lines, const TildeUnits
     } else if (line.key == "Δt̃") {
       line.key = "Δt";
       line.value = short_number(v * yr, 3) + " yr" + rest;
+    } else if (table_name(line.key) == "flux budget") {  // "3.52 carried + 0.858 escaped"
+      line.value = numbers_converted(line.value, display_unit(io::summary_quantity("flux", clock, NAN)));
     } else if (rest.find_first_not_of(" ") == std::string::npos) {
       const Shown s = display_unit(io::summary_quantity(table_name(line.key), clock, NAN));
       if (std::isfinite(s.factor) && s.unit != "1")

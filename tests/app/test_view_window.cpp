@@ -145,10 +145,10 @@ TEST_F(ViewTest, PhysicalUnitsInTheHeadsUpAxesAndLog) {
   EXPECT_NEAR(std::stod(m[1]), 0.5 * u.time / adl::si::yr, 1e-3 * 0.5 * u.time / adl::si::yr);
   // The central field in nT: the tilde value times B's unit.
   std::smatch t;
-  ASSERT_TRUE(std::regex_search(plain, t, std::regex("view: hud B_c = ([0-9.e+-]+)\n")));
-  ASSERT_TRUE(std::regex_search(text, m, std::regex("view: hud B_c = ([0-9.e+-]+) nT\n")));
+  ASSERT_TRUE(std::regex_search(plain, t, std::regex("view: hud B\\\\?_c = ([0-9.e+-]+)\n")));
+  ASSERT_TRUE(std::regex_search(text, m, std::regex("view: hud B\\\\?_c = ([0-9.e+-]+) nT\n")));
   EXPECT_NEAR(std::stod(m[1]), std::stod(t[1]) * u.B * 1e9, 1e-5 * std::stod(m[1]));
-  ASSERT_TRUE(std::regex_search(text, m, std::regex("view: hud rho_c = ([0-9.e+-]+) kg/m\\^3\n")));
+  ASSERT_TRUE(std::regex_search(text, m, std::regex("view: hud rho\\\\?_c = ([0-9.e+-]+) kg/m\\^3\n")));
   EXPECT_NE(text.find("view: axes z (AU) | B (nT)"), std::string::npos) << text;
   EXPECT_NE(text.find("log: t = 0 yr: solver fd started"), std::string::npos) << text;
   EXPECT_EQ(text.find("view: hud t̃ ="), std::string::npos) << text;
