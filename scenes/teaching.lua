@@ -2,7 +2,7 @@
 -- through, the ionisation is lowered fourfold (ion_c / 4), the ions couple less to the
 -- neutrals and the field visibly diffuses faster. The caption is the log line on the frame.
 -- A 20-minute lecture with it (the window, the time slider, the console): docs/teaching.md,
---   adlayer view teaching --large-text --speed 0.05 --paused --out out/lecture
+--   adlayer view teaching --speed 0.05 --paused --out out/lecture
 set("sph_particles", 400)
 solver("sph")
 reference("fd")

@@ -108,6 +108,6 @@ ADL_COMMAND("view",
             "[--speed T_PER_S] [--step T] [--hold-at T] [--dump-frame FILE.png] "
             "[--dump-headless FILE.png] [--print-controls]",
             "the scene live in a window (SDL2): play, pause, step, time slider, parameter sliders, PNG, movie",
-            "  adlayer view teaching --large-text --speed 0.05 --paused --out out/lecture\n"
+            "  adlayer view teaching --speed 0.05 --paused --out out/lecture\n"
             "  adlayer view scenes/fig3.lua --layout particles --speed 0.5 --paused\n",
             define_view);
