@@ -33,6 +33,9 @@ target_link_libraries(test_render_frames PRIVATE adl_pictures)  # app/pictures/
 target_link_libraries(test_render_escape PRIVATE adl_pictures)  # app/pictures/ (the ion tracker)
 adl_add_tests(app adl_solver)
 target_link_libraries(test_clock PRIVATE adl_session)  # Run, its pictures and the Lua API in-process
+if(TARGET adl_window)
+  target_link_libraries(test_view_history PRIVATE adl_window)  # window/frame_history.cpp
+endif()
 # Eigen's dense LU is the reference of the banded implicit-drift Jacobian's solve.
 target_link_libraries(test_sph_implicit PRIVATE Eigen3::Eigen)
 

@@ -36,12 +36,14 @@ class RunPictures {
   bool recording() const;
   // The frame of the run's current state, as frame() and movie_frame() draw it (adlayer
   // view shows it too).
+  // With physical units the heads-up lines too (app/pictures/hud_units.hpp).
   render::FrameData build(Run& run);
   // The SPH frames' ion tracker (trails, escaped ions, the followed ion); its state-change
   // messages go to the run's log as frames are built.
   IonTracker& tracker();
 
  private:
+  render::FrameData build_frame(Run& run);
   render::Renderer& renderer();
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
