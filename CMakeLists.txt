@@ -126,6 +126,9 @@ if(benchmark_FOUND)
   target_link_libraries(bench_sph2d PRIVATE adl_sph2d benchmark::benchmark)
   add_executable(bench_slab_gravity bench/bench_slab_gravity.cpp)
   target_link_libraries(bench_slab_gravity PRIVATE adl_sph2d benchmark::benchmark)
+  # the 2D layer's maps: the kernel splat and the whole map frame (docs/maps2d.md)
+  add_executable(bench_maps2d bench/bench_maps2d.cpp)
+  target_link_libraries(bench_maps2d PRIVATE adl_pictures benchmark::benchmark)
 endif()
 
 # --- tests ---------------------------------------------------------------------

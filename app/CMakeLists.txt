@@ -5,7 +5,7 @@ pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 # outputs of the run commands (a library of its own: tests/render/test_render_frames).
 file(GLOB ADL_PICTURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp)
 add_library(adl_pictures STATIC ${ADL_PICTURES_SOURCES})
-target_link_libraries(adl_pictures PUBLIC adl_core adl_sph adl_render)
+target_link_libraries(adl_pictures PUBLIC adl_core adl_sph adl_sph2d adl_render)
 
 # app/cli.cpp: the command-line options of the commands; the session reads times with it.
 # CLI11 (Debian libcli11-dev, header-only) parses every command's options.

@@ -97,6 +97,9 @@ Renderer::~Renderer() {
   ImGui::DestroyContext(imgui_);
 }
 
+const Fonts& Renderer::fonts() const { return state_->fonts; }
+const Theme& Renderer::theme() const { return state_->theme; }
+
 FrameGeometry Renderer::geometry(const FrameData& frame, Layout layout) const {
   const Fonts& f = state_->fonts;
   const float W = float(width()), H = float(height()), s = f.scale;

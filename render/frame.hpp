@@ -69,6 +69,9 @@ class Renderer {
                       const std::function<void()>& controls);
   // Geometry of a frame in a layout, as render() lays it out.
   FrameGeometry geometry(const FrameData& frame, Layout layout) const;
+  // The fonts and theme frames are drawn with (for parts drawn by `controls`).
+  const Fonts& fonts() const;
+  const Theme& theme() const;
 
  private:
   GlContext context_;

@@ -2,64 +2,262 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "render/colormap.hpp"
-#include "solver/sph2d/kernel2d.hpp"
+#include "solver/physics/layer.hpp"
+#include "solver/sph2d/layer_maps.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::app {
+namespace {
 
-std::vector<double> layer2d_density_grid(const sph2d::Sph2dSolver& s, int nx, int nz,
-                                         double* z_half) {
-  const auto& n = s.neutrals();
-  const double lx = s.config().lx;
-  double zmax = 0;
-  for (size_t a = 0; a < n.size(); ++a) zmax = std::max(zmax, std::abs(n.z[a]) + 2.0 * n.h[a]);
-  const double dx = lx / nx, dz = 2.0 * zmax / nz;
-  std::vector<double> rho(size_t(nx) * size_t(nz), 0.0);
-  for (size_t a = 0; a < n.size(); ++a) {
-    const double h = n.h[a], r = 2.0 * h;
-    const int j0 = std::max(0, int(std::floor((zmax - n.z[a] - r) / dz)));
-    const int j1 = std::min(nz - 1, int(std::floor((zmax - n.z[a] + r) / dz)));
-    const int i0 = int(std::floor((n.x[a] - r) / dx)), i1 = int(std::floor((n.x[a] + r) / dx));
-    for (int j = j0; j <= j1; ++j) {
-      const double zc = zmax - (j + 0.5) * dz;
-      for (int i = i0; i <= i1; ++i) {
-        const int ic = ((i % nx) + nx) % nx;
-        const double xc = (i + 0.5) * dx;  // the image of the pixel next to particle a
-        const double d = std::hypot(xc - n.x[a], zc - n.z[a]);
-        if (d < r) rho[size_t(j) * size_t(nx) + size_t(ic)] += n.m[a] * sph2d::kernel2d(d, h);
-      }
-    }
+using sph2d::MapQuantity;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kArrowCellPixels = 40.0;  // one arrow per cell of about this size
+
+// How a quantity is drawn: its title, unit conversion, scale and colour map.
+struct Look {
+  std::string name, title;  // "neutral density", "ρ̃" or "ρ (kg/m^3)"
+  double factor = 1.0;      // tilde -> as drawn
+  bool log = false, signed_values = false;
+  std::string colour_map;
+};
+
+Look look_of(MapQuantity q, bool physical, const TildeUnits& u) {
+  switch (q) {
+    case MapQuantity::Density:
+      return {"neutral density", physical ? "ρ (kg/m^3)" : "ρ̃", physical ? u.density : 1.0, true, false, "viridis"};
+    case MapQuantity::Field:
+      return {"magnetic field", physical ? "B (nT)" : "B̃", physical ? u.B * 1e9 : 1.0, false, false, "inferno"};
+    case MapQuantity::Drift:
+      return {"drift speed", physical ? "|v_d| (km/s)" : "|ṽ_d|", physical ? u.vd / 1e3 : 1.0, true, false, "cividis"};
+    case MapQuantity::IonFraction:
+      return {"ion fraction", "ρ_i / ρ_n", 1.0, true, false, "cividis"};
+    case MapQuantity::Speed:
+      return {"neutral speed", physical ? "|v| (km/s)" : "|ṽ| (z̃ / t̃)", physical ? u.velocity / 1e3 : 1.0, false, false, "inferno"};
+    case MapQuantity::VelocityX:
+      return {"neutral velocity along x", physical ? "v_x (km/s)" : "ṽ_x (z̃ / t̃)", physical ? u.velocity / 1e3 : 1.0, false, true, "rdbu"};
+    case MapQuantity::VelocityZ:
+      return {"neutral velocity along z", physical ? "v_z (km/s)" : "ṽ_z (z̃ / t̃)", physical ? u.velocity / 1e3 : 1.0, false, true, "rdbu"};
   }
-  if (z_half) *z_half = zmax;
-  return rho;
+  return {};
 }
 
-render::Image layer2d_density_map(const sph2d::Sph2dSolver& s, int width, int height,
-                                  const Layer2dMapRange& range) {
-  const int bar = std::max(8, width / 40), gap = bar / 2;
-  const int nx = std::max(1, width - bar - 2 * gap), nz = std::max(1, height);
-  const std::vector<double> rho = layer2d_density_grid(s, nx, nz, nullptr);
-  const render::ColourMap& cmap = render::colour_map("viridis");
-  render::Image img;
-  img.width = width;
-  img.height = height;
-  img.rgba.assign(size_t(width) * size_t(height) * 4, 255);
-  auto put = [&](int x, int y, const std::uint8_t* c) {
-    std::uint8_t* p = &img.rgba[(size_t(y) * size_t(width) + size_t(x)) * 4];
-    p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 255;
-  };
-  const std::uint8_t empty[3] = {32, 32, 32};
-  const double span = range.log_rho_max - range.log_rho_min;
-  for (int j = 0; j < nz; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double v = rho[size_t(j) * size_t(nx) + size_t(i)];
-      put(i, j, v > 0 ? cmap.at((std::log10(v) - range.log_rho_min) / span) : empty);
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// The quantity along a 1D profile (tilde units), NaN where it has none.
+double profile_value(MapQuantity q, const Profile& p, size_t i, double eps, double xi_factor) {
+  switch (q) {
+    case MapQuantity::Density: return p.rho[i];
+    case MapQuantity::Field: return p.B[i];
+    case MapQuantity::Drift: return i < p.vd.size() ? std::abs(p.vd[i]) : kNaN;
+    case MapQuantity::IonFraction:
+      return p.rho[i] > 0 ? xi_factor * layer::drift_denominator(p.rho[i], eps) / p.rho[i] : kNaN;
+    case MapQuantity::Speed: return i < p.v.size() ? std::abs(p.v[i]) : kNaN;
+    case MapQuantity::VelocityX: return 0.0;
+    case MapQuantity::VelocityZ: return i < p.v.size() ? p.v[i] : kNaN;
+  }
+  return kNaN;
+}
+
+// A 1D profile (z >= 0) as a curve over both halves of the layer, z in plot units.
+render::Series profile_series(MapQuantity q, const Profile& p, double eps, double xi_factor,
+                              const Look& look, double z_scale) {
+  render::Series s;
+  for (int side : {-1, 1})
+    for (size_t k = 0; k < p.size(); ++k) {
+      const size_t i = side < 0 ? p.size() - 1 - k : k;
+      double v = profile_value(q, p, i, eps, xi_factor);
+      if (q == MapQuantity::VelocityZ && side < 0) v = -v;  // outward in the profile
+      s.x.push_back(v * look.factor);
+      s.y.push_back(side * p.z[i] * z_scale);
     }
-  for (int j = 0; j < height; ++j)  // colour bar, high at the top
-    for (int i = width - bar; i < width; ++i) put(i, j, cmap.at(1.0 - (j + 0.5) / height));
-  return img;
+  return s;
+}
+
+// The equilibrium of eqs. (20)-(21) as a profile on z~ in [0, z_max].
+Profile equilibrium(double alpha0, double eps, double z_max) {
+  Profile p;
+  for (int k = 0; k <= 200; ++k) {
+    const double z = z_max * k / 200.0;
+    p.z.push_back(z);
+    p.rho.push_back(layer::initial_rho(z, alpha0));
+    p.B.push_back(layer::initial_B(z, alpha0));
+    p.vd.push_back(layer::initial_vd(z, alpha0, eps));
+    p.v.push_back(0.0);
+  }
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& layer2d_overlays() {
+  static const std::vector<std::string> v = {"none", "particles", "ions", "neutrals"};
+  return v;
+}
+const std::vector<std::string>& layer2d_arrow_fields() {
+  static const std::vector<std::string> v = {"none", "velocity", "drift"};
+  return v;
+}
+
+void check_layer2d_map_options(const Layer2dMapOptions& o) {
+  sph2d::parse_map_quantity(o.quantity);
+  if (!o.colour_map.empty()) render::colour_map(o.colour_map);
+  auto one_of = [](const std::string& what, const std::string& v, const std::vector<std::string>& allowed) {
+    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw std::invalid_argument(what + " '" + v + "' is not known; allowed are " + list);
+  };
+  one_of("map overlay", o.overlay, layer2d_overlays());
+  one_of("map arrows", o.arrows, layer2d_arrow_fields());
+  if (std::isfinite(o.min) && std::isfinite(o.max) && !(o.max > o.min))
+    throw std::invalid_argument("map range: the maximum must exceed the minimum");
+}
+
+render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& params,
+                                     const Layer2dMapOptions& o, const Layer2dReferences& refs,
+                                     const render::Fonts& f, int width, int height) {
+  check_layer2d_map_options(o);
+  const MapQuantity q = sph2d::parse_map_quantity(o.quantity);
+  const sph2d::Sph2dConfig& c = s.config();
+  const TildeUnits u = params.tilde_units();
+  const Look look = look_of(q, o.physical, u);
+  // plot coordinates: z_inf units, or AU
+  const double z_scale = o.physical ? u.length / si::AU : 1.0 / c.z_inf;
+  const std::string unit = o.physical ? " (AU)" : " / z_∞";
+  render::ScalarMap m;
+  m.x_title = "x" + unit;
+  m.z_title = "z" + unit;
+  m.colour_map = o.colour_map.empty() ? look.colour_map : o.colour_map;
+  m.bar.title = look.title;
+  m.bar.log = look.log;
+  m.bar.min = o.min, m.bar.max = o.max;
+  char title[160];
+  std::snprintf(title, sizeof title, "sph2d   t̃ = %.4g   %s   %zu neutrals + %zu ions", s.time(),
+                look.name.c_str(), s.neutrals().size(), s.ions().size());
+  m.title = title;
+  const double z_half = sph2d::layer_map_half_height(c);
+  m.x0 = 0, m.x1 = c.lx * z_scale, m.z0 = -z_half * z_scale, m.z1 = z_half * z_scale;
+  // the profile panel (its series decide whether there is one) and then the map's pixels
+  m.profile.x.title = look.title + ", mean over x";
+  m.profile.x.log = look.log;
+  m.profile.legend = render::Corner::BottomRight;  // the profiles are small near the layer's edges
+  m.profile.series.push_back({});  // placeholder: laid out with a panel
+  const render::ScalarMapGeometry g0 = render::scalar_map_geometry(m, width, height, f);
+  m.nx = std::max(1, int(g0.map.width()));
+  m.nz = std::max(1, int(g0.map.height()));
+  const double xi_factor = params.real("ion_c") / std::sqrt(u.density);
+  const sph2d::LayerMapInput in{&s.neutrals(), &s.ions(), c.tau, xi_factor, o.threads};
+  m.values = sph2d::layer_map(in, q, sph2d::layer_pixel_grid(c.lx, z_half, m.nx, m.nz));
+  for (double& v : m.values) v *= look.factor;
+  if (look.signed_values && (std::isnan(o.min) || std::isnan(o.max))) {  // symmetric about 0
+    double a = 0;
+    for (double v : m.values)
+      if (std::isfinite(v)) a = std::max(a, std::abs(v));
+    if (a == 0) a = 1;
+    m.bar.min = -a, m.bar.max = a;
+  }
+  if (look.log && std::isnan(o.min)) {  // at most four decades below the largest value
+    double lo = 0, hi = 0;
+    render::colour_range(m, lo, hi);
+    m.bar.min = std::max(lo, hi * 1e-3);
+  }
+  {
+    double lo = 0, hi = 0;
+    render::colour_range(m, lo, hi);
+    m.profile.x.min = lo, m.profile.x.max = hi;  // the bar's range
+  }
+  // x-average of the map per row against the 1D solutions
+  render::Series mean{"2D, mean over x", render::SeriesStyle::Line, render::palette::blue, 2.0f, {}, {}, {}};
+  for (int j = 0; j < m.nz; ++j) {
+    double sum = 0;
+    int count = 0;
+    for (int i = 0; i < m.nx; ++i) {
+      const double v = m.values[size_t(j) * m.nx + i];
+      if (std::isfinite(v)) sum += v, ++count;
+    }
+    if (count == m.nx) {
+      mean.x.push_back(sum / count);
+      mean.y.push_back(m.z1 - (j + 0.5) * (m.z1 - m.z0) / m.nz);
+    }
+  }
+  m.profile.series.clear();
+  const Profile eq = equilibrium(c.alpha0, c.eps, c.z_edge);
+  render::Series initial = profile_series(q, eq, c.eps, xi_factor, look, z_scale);
+  initial.label = "1D equilibrium, t̃ = 0";
+  initial.style = render::SeriesStyle::Dashed;
+  initial.color = render::palette::grey;
+  initial.width = 1.5f;
+  m.profile.series.push_back(initial);
+  for (size_t k = 0; k < refs.size(); ++k) {
+    render::Series r = profile_series(q, refs[k].second, c.eps, xi_factor, look, z_scale);
+    r.label = refs[k].first;
+    r.color = render::palette::cycle(k + 1);
+    r.width = 1.5f;
+    m.profile.series.push_back(r);
+  }
+  m.profile.series.push_back(mean);
+  // particles and arrows over the map
+  const auto& N = s.neutrals();
+  const auto& I = s.ions();
+  if (o.overlay == "particles" || o.overlay == "neutrals") {
+    render::MapPoints p{"neutrals", render::palette::blue, {}, {}, N.size() < 20000 ? 2 : 1};
+    for (size_t a = 0; a < N.size(); ++a) p.x.push_back(N.x[a] * z_scale), p.z.push_back(N.z[a] * z_scale);
+    m.points.push_back(std::move(p));
+  }
+  if (o.overlay == "particles" || o.overlay == "ions") {
+    render::MapPoints p{"ions", render::palette::vermillion, {}, {}, I.size() < 20000 ? 2 : 1};
+    for (size_t a = 0; a < I.size(); ++a) p.x.push_back(I.x[a] * z_scale), p.z.push_back(I.z[a] * z_scale);
+    m.points.push_back(std::move(p));
+  }
+  if (o.arrows != "none") {
+    const bool drift = o.arrows == "drift";
+    const int ax = std::max(1, int(m.nx / kArrowCellPixels)), az = std::max(1, int(m.nz / kArrowCellPixels));
+    const sph2d::PixelGrid cells = sph2d::layer_pixel_grid(c.lx, z_half, ax, az);
+    const sph2d::VectorMap v = sph2d::layer_vector_map(
+        in, drift ? sph2d::ArrowField::Drift : sph2d::ArrowField::Velocity, cells);
+    const double to_unit = drift ? (o.physical ? u.vd / 1e3 : 1.0) : (o.physical ? u.velocity / 1e3 : 1.0);
+    // one cell's length is the 90th percentile of the speeds; the longest are capped there
+    std::vector<double> speeds;
+    for (size_t k = 0; k < v.ux.size(); ++k)
+      if (std::isfinite(v.ux[k])) speeds.push_back(std::hypot(v.ux[k], v.uz[k]) * to_unit);
+    std::sort(speeds.begin(), speeds.end());
+    const double typical = speeds.empty() ? 0.0 : speeds[size_t(0.9 * (speeds.size() - 1))];
+    const double cell_px = std::min(double(m.nx) / ax, double(m.nz) / az);
+    m.arrows.pixels_per_unit = typical > 0 ? 0.9 * cell_px / typical : 1.0;
+    m.arrows.max_pixels = 0.9 * cell_px;
+    m.arrows.label = std::string(drift ? "drift" : "velocity") + ", one cell = " + number(typical) +
+                     (drift ? (o.physical ? " km/s" : " ṽ_d") : (o.physical ? " km/s" : " z̃/t̃")) +
+                     " (longer ones capped)";
+    for (int j = 0; j < az; ++j)
+      for (int i = 0; i < ax; ++i) {
+        const size_t k = size_t(j) * ax + i;
+        const double ux = v.ux[k] * to_unit, uz = v.uz[k] * to_unit;
+        // the tail half the drawn length back, so that the arrow centres on its cell
+        const double speed = std::hypot(ux, uz);
+        const double back = speed > 0 ? 0.5 * std::min(speed * m.arrows.pixels_per_unit, m.arrows.max_pixels) / speed : 0.0;
+        m.arrows.x.push_back(cells.x_centre(i) * z_scale - back * ux * (m.x1 - m.x0) / m.nx);
+        m.arrows.z.push_back(cells.z_centre(j) * z_scale - back * uz * (m.z1 - m.z0) / m.nz);
+        m.arrows.ux.push_back(ux);
+        m.arrows.uz.push_back(uz);
+      }
+  }
+  return m;
+}
+
+render::Image layer2d_map_picture(render::Renderer& r, const sph2d::Sph2dSolver& s,
+                                  const Params& params, const Layer2dMapOptions& o,
+                                  const Layer2dReferences& refs) {
+  const render::ScalarMap m = layer2d_scalar_map(s, params, o, refs, r.fonts(), r.width(), r.height());
+  return render::render_scalar_map(r, m);
 }
 
 }  // namespace adl::app

@@ -45,7 +45,7 @@ void require_input(const LayerMapInput& in) {
 }  // namespace
 
 const std::vector<std::string>& map_quantity_names() {
-  static const std::vector<std::string> names = {"density", "B", "drift", "ion_fraction", "speed"};
+  static const std::vector<std::string> names = {"density", "B", "drift", "ion_fraction", "speed", "vx", "vz"};
   return names;
 }
 
@@ -102,9 +102,14 @@ std::vector<double> layer_map(const LayerMapInput& in, MapQuantity q, const Pixe
       const auto vol = ion_volumes(i);
       return normalised(ion_sources(i, vol, &xi), g, in.threads);
     }
-    case MapQuantity::Speed: {
+    case MapQuantity::Speed:
+    case MapQuantity::VelocityX:
+    case MapQuantity::VelocityZ: {
       std::vector<double> v(n.size());
-      for (size_t a = 0; a < n.size(); ++a) v[a] = std::hypot(n.vx[a], n.vz[a]) / in.tau;
+      for (size_t a = 0; a < n.size(); ++a)
+        v[a] = (q == MapQuantity::Speed       ? std::hypot(n.vx[a], n.vz[a])
+                : q == MapQuantity::VelocityX ? n.vx[a]
+                                              : n.vz[a]) / in.tau;
       const auto vol = neutral_volumes(n);
       return normalised({n.x.data(), n.z.data(), n.h.data(), vol.data(), v.data(), n.size()}, g,
                         in.threads);

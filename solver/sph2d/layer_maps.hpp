@@ -6,6 +6,8 @@
 //   drift         |v_d| = sum_b V_b |v_d,b| W_b / sum_b V_b W_b over the ions, V_b = Phi_b / B_b
 //   ion_fraction  rho_i / rho_n, eq. (2) over rho_n at each ion, interpolated as the drift
 //   speed         |v_n| = the neutrals' speed, sum_b V_b |v_b| W_b / sum_b V_b W_b, V_b = m_b / rho_b
+//   vx, vz        the neutrals' velocity components (signed), interpolated as the speed
+//   (velocities in z~ per t~)
 // The interpolated (normalised) ones are NaN where the particles' volumes cover less than
 // kMinCover of a pixel (outside the layer). T: the 2D solver has no energy equation yet.
 #include <string>
@@ -18,9 +20,9 @@ namespace adl::sph2d {
 
 struct Sph2dConfig;
 
-enum class MapQuantity { Density, Field, Drift, IonFraction, Speed };
+enum class MapQuantity { Density, Field, Drift, IonFraction, Speed, VelocityX, VelocityZ };
 
-// "density", "B", "drift", "ion_fraction", "speed"
+// "density", "B", "drift", "ion_fraction", "speed", "vx", "vz"
 const std::vector<std::string>& map_quantity_names();
 const std::string& map_quantity_name(MapQuantity q);
 // Throws std::invalid_argument naming the quantity and the allowed ones.

@@ -67,10 +67,21 @@ inline Read read_of(double a) {
 // Scratch of one thread, sized for the widest kernel.
 struct Scratch {
   std::vector<Read> col;
-  std::vector<int> pixel;
   std::vector<double> d_top, d_bottom;
-  explicit Scratch(size_t cols) : col(cols + 1), pixel(cols), d_top(cols), d_bottom(cols) {}
+  explicit Scratch(size_t cols) : col(cols + 1), d_top(cols), d_bottom(cols) {}
 };
+
+// Half-width (units of h) of the columns whose pixels can meet the tabulated kernel at
+// |v| >= v_min: the disc r < 2 widened by two table cells (the table's kernel is constant
+// per cell, so it reaches a cell diagonal beyond r = 2).
+inline double chord(double v_min) {
+  constexpr double r = 2.0 + 2.0 * kTableStep;
+  return v_min < r ? std::sqrt(r * r - v_min * v_min) : 0.0;
+}
+// Smallest |v| over [a, b] (either order).
+inline double nearest(double a, double b) {
+  return (a < 0.0) != (b < 0.0) ? 0.0 : std::min(std::abs(a), std::abs(b));
+}
 
 // One particle's pixel averages over the rows [band0, band1) of the grid.
 void splat_one(const KernelSources& s, size_t b, const PixelGrid& g, int band0, int band1,
@@ -89,39 +100,61 @@ void splat_one(const KernelSources& s, size_t b, const PixelGrid& g, int band0, 
   const int cols = k1 - k0;
   const double inv_h = 1.0 / h;
   for (int c = 0; c <= cols; ++c) sc.col[c] = read_of((g.x0 + (k0 + c) * dx - xb) * inv_h);
-  for (int c = 0; c < cols; ++c) sc.pixel[c] = ((k0 + c) % g.nx + g.nx) % g.nx;
   const double* T = table().h.data();
   constexpr int m = kTableN + 1;
-  // x differences of H along corner row l into d
-  auto corner_row = [&](int l, double* d) {
-    const Read rv = read_of((g.z1 - l * dz - zb) * inv_h);
+  auto v_of = [&](int l) { return (g.z1 - l * dz - zb) * inv_h; };
+  // the pixel columns [c0, c1) within the chord at |v| >= v_min
+  const double u_centre = (xb - g.x0) / dx - k0, h_dx = h / dx;
+  auto columns = [&](double v_min, int& c0, int& c1) {
+    const double half = chord(v_min) * h_dx;
+    c0 = std::max(0, int(std::floor(u_centre - half)));
+    c1 = std::min(cols, int(std::ceil(u_centre + half)));
+  };
+  // x differences of H along corner row l, d[c] = H(u_{c+1}) - H(u_c) for c in [c0, c1)
+  auto corner_row = [&](int l, double v_min, double* d) {
+    int c0, c1;
+    columns(v_min, c0, c1);
+    const Read rv = read_of(v_of(l));
     const double* t0 = T + size_t(rv.i) * m;
     const double* t1 = t0 + m;
-    const double fv = rv.f;
+    const double fv = rv.f, sv = rv.s;
     double prev = 0.0;
-    for (int c = 0; c <= cols; ++c) {
+    for (int c = c0; c <= c1; ++c) {
       const Read& ru = sc.col[c];
       const double a0 = t0[ru.i] + ru.f * (t0[ru.i + 1] - t0[ru.i]);
       const double a1 = t1[ru.i] + ru.f * (t1[ru.i + 1] - t1[ru.i]);
-      const double v = ru.s * (a0 + fv * (a1 - a0));
-      if (c > 0) d[c - 1] = v - prev;
+      const double v = sv * ru.s * (a0 + fv * (a1 - a0));
+      if (c > c0) d[c - 1] = v - prev;
       prev = v;
     }
-    for (int c = 0; c < cols; ++c) d[c] *= rv.s;
+  };
+  // corner row l serves pixel rows l - 1 and l: its chord is the wider of theirs
+  auto corner_v_min = [&](int l) {
+    return std::min(nearest(v_of(l - 1), v_of(l)), nearest(v_of(l), v_of(l + 1)));
   };
   const double scale = w / (dx * dz);
   const double wa = s.value ? scale * s.value[b] : 0.0;
   double* top = sc.d_top.data();
   double* bottom = sc.d_bottom.data();
-  corner_row(l0, top);
+  corner_row(l0, corner_v_min(l0), top);
   for (int l = l0; l < l1; ++l) {  // pixel row l lies between corner rows l and l + 1
-    corner_row(l + 1, bottom);
+    corner_row(l + 1, corner_v_min(l + 1), bottom);
+    int c0, c1;
+    columns(nearest(v_of(l), v_of(l + 1)), c0, c1);
     double* row_w = sum_w + size_t(l) * g.nx;
     double* row_wa = sum_wa ? sum_wa + size_t(l) * g.nx : nullptr;
-    for (int c = 0; c < cols; ++c) {
-      const double share = top[c] - bottom[c];
-      row_w[sc.pixel[c]] += scale * share;
-      if (row_wa) row_wa[sc.pixel[c]] += wa * share;
+    // contiguous runs of pixels between the periodic wraps
+    for (int c = c0; c < c1;) {
+      const int k = k0 + c, p = (k % g.nx + g.nx) % g.nx, run = std::min(c1 - c, g.nx - p);
+      double* pw = row_w + p;
+      const double* t = top + c;
+      const double* u = bottom + c;
+      for (int q = 0; q < run; ++q) pw[q] += scale * (t[q] - u[q]);
+      if (row_wa) {
+        double* pa = row_wa + p;
+        for (int q = 0; q < run; ++q) pa[q] += wa * (t[q] - u[q]);
+      }
+      c += run;
     }
     std::swap(top, bottom);
   }

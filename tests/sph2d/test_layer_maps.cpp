@@ -180,6 +180,8 @@ TEST(LayerMaps, UniformLayerGivesItsValues) {
   EXPECT_NEAR(at(MapQuantity::Field, centre), B0, B0 * kRoundOff);
   EXPECT_NEAR(at(MapQuantity::Drift, centre), vd, vd * kRoundOff);
   EXPECT_NEAR(at(MapQuantity::Speed, centre), vd, vd * kRoundOff);
+  EXPECT_NEAR(at(MapQuantity::VelocityX, centre), 0.6 * vd, vd * kRoundOff);
+  EXPECT_NEAR(at(MapQuantity::VelocityZ, centre), 0.8 * vd, vd * kRoundOff);
   const double xi = 1e-3 * std::sqrt(rho0) / rho0;
   EXPECT_NEAR(at(MapQuantity::IonFraction, centre), xi, xi * kRoundOff);
   EXPECT_EQ(at(MapQuantity::Density, outside), 0.0);
@@ -195,7 +197,7 @@ TEST(LayerMaps, UnknownQuantityNamesTheAllowedOnes) {
     parse_map_quantity("T");
     FAIL() << "T was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("density, B, drift, ion_fraction, speed"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("density, B, drift, ion_fraction, speed, vx, vz"), std::string::npos);
   }
 }
 
