@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "render/colormap.hpp"
@@ -132,7 +133,37 @@ void draw_points(Image& img, const ScalarMapGeometry& g, const MapPoints& p) {
   }
 }
 
+std::string tick_label(double v) {
+  char buf[48];
+  const double a = std::abs(v);
+  if (a >= 1e-2 && a < 1e4) {
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+  }
+  const int e = int(std::floor(std::log10(a) + 1e-9));
+  const double mantissa = v / std::pow(10.0, e);
+  if (std::abs(mantissa - 1.0) < 1e-9) return "10^{" + std::to_string(e) + "}";
+  std::snprintf(buf, sizeof buf, "%g×10^{%d}", mantissa, e);
+  return buf;
+}
+
 }  // namespace
+
+std::vector<Tick> colour_bar_ticks(const AxisMap& c, int target) {
+  std::vector<Tick> ticks = nice_ticks(c.lo, c.hi, c.log, target);
+  if (!c.log) return ticks;
+  int labelled = 0;
+  for (const Tick& t : ticks) labelled += t.major ? 1 : 0;
+  if (labelled >= 3) return ticks;
+  // a log bar of a few decades: 1, 2, 5 times the decades, labelled
+  ticks.clear();
+  for (int e = int(std::floor(std::log10(c.lo))); e <= int(std::ceil(std::log10(c.hi))); ++e)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, e);
+      if (v >= c.lo * (1 - 1e-9) && v <= c.hi * (1 + 1e-9)) ticks.push_back({v, true, tick_label(v)});
+    }
+  return ticks;
+}
 
 void colour_range(const ScalarMap& m, double& lo, double& hi) {
   double a = INFINITY, b = -INFINITY;
@@ -205,9 +236,8 @@ Image render_scalar_map(Renderer& r, const ScalarMap& m) {
     list = canvas.get(8192);
     draw_ticks(list, xt, g.x, false, g.map.y1, 1.0f, f, theme);
     draw_ticks(list, zt, g.z, true, g.map.x0, -1.0f, f, theme);
-    const auto ct = nice_ticks(g.colour.lo, g.colour.hi, g.colour.log,
-                               g.colour.log ? plot_parts::log_tick_target(g.bar, f)
-                                            : plot_parts::y_tick_target(g.bar, f));
+    const auto ct = colour_bar_ticks(g.colour, g.colour.log ? plot_parts::log_tick_target(g.bar, f)
+                                                            : plot_parts::y_tick_target(g.bar, f));
     list = canvas.get(8192);
     draw_ticks(list, ct, g.colour, true, g.bar.x1, 1.0f, f, theme);
     const float p = pad(f);

@@ -60,6 +60,10 @@ void colour_range(const ScalarMap& m, double& lo, double& hi);
 // or v <= 0 on a log axis).
 int colour_index(const AxisMap& colour, double v);
 
+// The colour bar's ticks: nice_ticks, and on a log bar with fewer than three labelled
+// decades 1, 2 and 5 times the decades, labelled.
+std::vector<Tick> colour_bar_ticks(const AxisMap& colour, int target);
+
 // Draws the map with r (its size is the frame's) and returns the picture.
 Image render_scalar_map(Renderer& r, const ScalarMap& m);
 

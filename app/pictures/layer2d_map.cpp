@@ -122,6 +122,32 @@ void check_layer2d_map_options(const Layer2dMapOptions& o) {
     throw std::invalid_argument("map range: the maximum must exceed the minimum");
 }
 
+Layer2dMapOptions parse_layer2d_map_spec(const std::string& spec) {
+  Layer2dMapOptions o;
+  if (spec.rfind("map:", 0) != 0) {
+    const auto& layouts = render::layout_names();
+    if (!spec.empty() && std::find(layouts.begin(), layouts.end(), spec) == layouts.end())
+      throw std::invalid_argument("layout '" + spec + "' of a 2D layer's picture is not known; give "
+                                  "map:QUANTITY[:OVERLAY[:ARROWS[:COLORMAP]]], e.g. map:B:ions:drift");
+    return o;
+  }
+  std::vector<std::string> parts;
+  size_t at = 4;
+  while (true) {
+    const size_t colon = spec.find(':', at);
+    parts.push_back(spec.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
+    if (colon == std::string::npos) break;
+    at = colon + 1;
+  }
+  if (parts.size() > 4)
+    throw std::invalid_argument("map '" + spec + "': at most map:QUANTITY:OVERLAY:ARROWS:COLORMAP");
+  std::string* fields[4] = {&o.quantity, &o.overlay, &o.arrows, &o.colour_map};
+  for (size_t k = 0; k < parts.size(); ++k)
+    if (!parts[k].empty()) *fields[k] = parts[k];
+  check_layer2d_map_options(o);
+  return o;
+}
+
 render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& params,
                                      const Layer2dMapOptions& o, const Layer2dReferences& refs,
                                      const render::Fonts& f, int width, int height) {

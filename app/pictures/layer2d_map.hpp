@@ -36,6 +36,12 @@ const std::vector<std::string>& layer2d_arrow_fields();  // none, velocity, drif
 // Throws std::invalid_argument naming the option, its value and the allowed ones.
 void check_layer2d_map_options(const Layer2dMapOptions& o);
 
+// A map named in one string, as a scene's frame() and movie_start() layout takes it:
+// "map:QUANTITY[:OVERLAY[:ARROWS[:COLORMAP]]]", e.g. "map:B:ions:drift"; a 1D layout name
+// ("profiles", "full", ...) or "" gives the density map. Throws std::invalid_argument naming
+// the part that is not allowed.
+Layer2dMapOptions parse_layer2d_map_spec(const std::string& spec);
+
 // 1D solutions drawn beside the map (label, profile at the map's time).
 using Layer2dReferences = std::vector<std::pair<std::string, Profile>>;
 

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/pictures/layer2d_map.hpp"
 #include "app/pictures/paper_figures.hpp"
 #include "app/pictures/profile_frames.hpp"
 #include "app/pictures/sph_frame.hpp"
 #include "solver/sph/sph_solver.hpp"
+#include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::app {
 
@@ -66,15 +68,30 @@ render::FrameData RunPictures::build(Run& run) {
   return f;
 }
 
+render::Image RunPictures::picture(Run& run, const std::string& layout) {
+  if (const auto* layer2d = dynamic_cast<const sph2d::Sph2dSolver*>(&run.solver())) {
+    Layer2dMapOptions o = parse_layer2d_map_spec(layout);
+    o.physical = physical_;
+    o.threads = std::max(1, layer2d->config().threads);
+    Layer2dReferences refs;
+    for (Solver* r : run.references()) refs.emplace_back(r->name() + " (reference)", r->profile());
+    return layer2d_map_picture(renderer(), *layer2d, run.params(), o, refs);
+  }
+  return renderer().render(build(run), render::parse_layout(layout));
+}
+
 void RunPictures::frame(Run& run, const std::string& path, const std::string& layout) {
-  const render::Layout l = render::parse_layout(layout);
-  render::write_png(path, renderer().render(build(run), l));
+  render::write_png(path, picture(run, layout));
 }
 
 void RunPictures::movie_start(const std::string& path, int fps, const std::string& layout) {
   if (movie_) throw std::runtime_error("a movie is already recording to " + movie_->path());
   if (fps < 1 || fps > 120) throw std::runtime_error("movie fps must be in [1, 120]");
-  movie_layout_ = render::parse_layout(layout);
+  if (layout.rfind("map:", 0) == 0)  // checked now, drawn for a 2D layer
+    parse_layer2d_map_spec(layout);
+  else
+    render::parse_layout(layout);
+  movie_spec_ = layout;
   render::MovieOptions opt;
   opt.fps = fps;
   movie_ = std::make_unique<render::MovieWriter>(path, width_, height_, opt);
@@ -82,7 +99,7 @@ void RunPictures::movie_start(const std::string& path, int fps, const std::strin
 
 void RunPictures::movie_frame(Run& run) {
   if (!movie_) throw std::runtime_error("no movie is recording: call movie_start(path) first");
-  movie_->add(renderer().render(build(run), movie_layout_));
+  movie_->add(picture(run, movie_spec_));
 }
 
 int RunPictures::movie_stop() {

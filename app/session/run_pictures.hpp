@@ -36,9 +36,11 @@ class RunPictures {
 
  private:
   render::Renderer& renderer();
+  // The picture of the run's state in a layout: the 2D layer's map, else build()'s frame.
+  render::Image picture(Run& run, const std::string& layout);
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
-  render::Layout movie_layout_ = render::Layout::Profiles;
+  std::string movie_spec_;  // the layout as given (a 2D layer's map: parse_layer2d_map_spec)
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
   std::unique_ptr<ParticleTrails> trails_;
