@@ -15,15 +15,20 @@
 namespace {
 using namespace adl;
 
-const sph2d::Sph2dSolver& layer() {
-  static const auto s = [] {
-    Params p;
-    p.set("sph2d_particles", 65536.0);
-    p.set("sph2d_relax", 0.0);
-    p.set("sph2d_perturbation", "noise");
-    p.set("sph2d_amplitude", 0.02);
-    return std::make_unique<sph2d::Sph2dSolver>(p);
+const Params& layer_params() {
+  static const Params p = [] {
+    Params q;
+    q.set("sph2d_particles", 65536.0);
+    q.set("sph2d_relax", 0.0);
+    q.set("sph2d_perturbation", "noise");
+    q.set("sph2d_amplitude", 0.02);
+    return q;
   }();
+  return p;
+}
+
+const sph2d::Sph2dSolver& layer() {
+  static const auto s = std::make_unique<sph2d::Sph2dSolver>(layer_params());
   return *s;
 }
 
@@ -34,7 +39,27 @@ void BM_MapSplat(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sph2d::layer_map(in, sph2d::MapQuantity::Density, g));
   state.counters["particles"] = double(s.neutrals().size());
 }
-BENCHMARK(BM_MapSplat)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MapSplat)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// The whole 1280x720 frame: the density map (log, viridis) with its bar, axes, labels and
+// the z-profile panel, as `adlayer sph2d --png` draws it; arg 1: with ions over the map and
+// velocity arrows.
+void BM_MapFrame(benchmark::State& state) {
+  const auto& s = layer();
+  render::Renderer r(1280, 720);
+  app::Layer2dMapOptions o;
+  o.threads = int(state.range(0));
+  if (state.range(1)) o.overlay = "ions", o.arrows = "velocity";
+  app::layer2d_map_picture(r, s, layer_params(), o);  // first frame: the font texture
+  for (auto _ : state) benchmark::DoNotOptimize(app::layer2d_map_picture(r, s, layer_params(), o));
+}
+BENCHMARK(BM_MapFrame)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 

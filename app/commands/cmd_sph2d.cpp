@@ -22,6 +22,7 @@
 #include "solver/io/snapshot_h5.hpp"
 #include "solver/sph2d/layer_maps.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
+#include "solver/sph2d/splash2d.hpp"
 
 namespace {
 using namespace adl;
@@ -48,6 +49,7 @@ struct Sph2dArgs {
   std::string snapshot_path, restart_path;
   app::Layer2dMapOptions map;
   std::string reference;  // a 1D solver run beside, drawn next to the map's x-average
+  bool splash = false;    // DIR/splash/: the particles and map settings for splash
   int movie_frames = 60;
 };
 
@@ -133,6 +135,13 @@ int run_sph2d(Sph2dArgs& a, const std::string& command_line) {
     const std::string label = io::time_label(t);
     io::write_profile_csv(o.out_dir + "/sph2d_profile_t" + label + ".csv", s.profile(), c.tilde);
     write_particles(o.out_dir, label, s);
+    if (a.splash) {
+      app::prepare_out_dir(o.out_dir + "/splash");
+      sph2d::write_splash_layer(o.out_dir + "/splash", "sph2d_t" + label + "_", s.neutrals(),
+                                s.ions(), c.lx, t);
+      sph2d::write_splash_map_settings(o.out_dir + "/splash", c.lx,
+                                       sph2d::layer_map_half_height(c), 800, true);
+    }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     summary.rows.push_back({t, double(d.steps), d.dt, d.get("mass"), d.get("flux_carried"),
@@ -199,6 +208,8 @@ app::Runner define_sph2d(CLI::App& app) {
       ->check(app::one_of({"tilde", "physical"}))->type_name("U")->group(g);
   app.add_option("--reference", a->reference, "a 1D solver run beside (fd or sph), drawn next "
                  "to the map's x-average")->check(app::one_of({"fd", "sph"}))->group(g);
+  app.add_flag("--splash", a->splash, "write DIR/splash/sph2d_t<T>_neutrals.csv and _ions.csv "
+               "with splash.limits and splash.defaults (docs/maps2d.md)");
   app.add_option("--snapshot", a->snapshot_path, "write a restart file at the end")
       ->type_name("FILE");
   app.add_option("--restart", a->restart_path, "continue an sph2d snapshot (its parameters "
