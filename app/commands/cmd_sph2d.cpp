@@ -57,6 +57,7 @@ struct Sph2dArgs {
 std::vector<double> movie_times(double t0, double t1, int n) {
   std::vector<double> t;
   for (int k = 0; k < n; ++k) t.push_back(n == 1 ? t1 : t0 + (t1 - t0) * k / (n - 1));
+  t.back() = t1;  // exactly the last output time
   return t;
 }
 
