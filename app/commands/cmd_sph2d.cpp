@@ -174,7 +174,7 @@ app::Runner define_sph2d(CLI::App& app) {
   auto a = std::make_shared<Sph2dArgs>();
   app::RunOptions& o = a->run;
   app::add_run_options(app, o, app::kParams | app::kTimes | app::kOut | app::kProgress);
-  const char* g = "Pictures (docs/rendering.md)";
+  const char* g = "Pictures (docs/maps2d.md)";
   app.add_option("--frames", o.render.frames_dir, "write the map per output time into DIR "
                  "(DIR/sph2d_QUANTITY_t<T>.png)")->type_name("DIR")->group(g);
   app.add_option("--png", o.render.png_path, "write the last map as a PNG")
