@@ -176,12 +176,24 @@ void colour_range(const ScalarMap& m, double& lo, double& hi) {
   if (!(hi > lo)) hi = m.bar.log ? lo * 10 : lo + 1;
 }
 
-int colour_index(const AxisMap& c, double v) {
-  if (!std::isfinite(v) || (c.log && v <= 0)) return -1;
-  const double a = c.log ? std::log10(c.lo) : c.lo, b = c.log ? std::log10(c.hi) : c.hi;
-  const double f = ((c.log ? std::log10(v) : v) - a) / (b - a);
-  return int(std::lround(std::clamp(f, 0.0, 1.0) * 255.0));
-}
+namespace {
+// The colour axis with its ends' logarithms taken once: value -> entry 0..255, -1 for none.
+struct ColourScale {
+  double a, scale;
+  bool log;
+  explicit ColourScale(const AxisMap& c)
+      : a(c.log ? std::log10(c.lo) : c.lo),
+        scale(255.0 / ((c.log ? std::log10(c.hi) : c.hi) - a)),
+        log(c.log) {}
+  int operator()(double v) const {
+    if (!std::isfinite(v) || (log && v <= 0)) return -1;
+    const double f = ((log ? std::log10(v) : v) - a) * scale;
+    return f <= 0.0 ? 0 : f >= 255.0 ? 255 : int(f + 0.5);
+  }
+};
+}  // namespace
+
+int colour_index(const AxisMap& c, double v) { return ColourScale(c)(v); }
 
 ScalarMapGeometry scalar_map_geometry(const ScalarMap& m, int width, int height, const Fonts& f) {
   ScalarMapGeometry g;
@@ -264,9 +276,10 @@ Image render_scalar_map(Renderer& r, const ScalarMap& m) {
   // the map, one value per pixel
   const int mx0 = int(g.map.x0), my0 = int(g.map.y0);
   const int w = std::min(m.nx, int(g.map.width())), h = std::min(m.nz, int(g.map.height()));
+  const ColourScale scale(g.colour);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
-      const int k = colour_index(g.colour, m.values[size_t(j) * m.nx + i]);
+      const int k = scale(m.values[size_t(j) * m.nx + i]);
       put(img, mx0 + i, my0 + j, k < 0 ? kNoValue : &cmap.rgb[size_t(k) * 3]);
     }
   // the bar, its value at each row's centre
