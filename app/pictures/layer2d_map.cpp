@@ -226,7 +226,7 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
   for (size_t k = 0; k < refs.size(); ++k) {
     render::Series r = profile_series(q, refs[k].second, c.eps, xi_factor, look, z_scale);
     r.label = refs[k].first;
-    r.color = render::palette::cycle(k + 1);
+    r.color = render::palette::cycle(k + 2);  // green on: blue and vermillion are the 2D mean and the ions
     r.width = 1.5f;
     m.profile.series.push_back(r);
   }
