@@ -202,7 +202,9 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
     m.profile.x.min = lo, m.profile.x.max = hi;  // the bar's range
   }
   // x-average of the map per row against the 1D solutions
-  render::Series mean{"2D, mean over x", render::SeriesStyle::Line, render::palette::blue, 2.0f, {}, {}, {}};
+  const bool of_ions = q == MapQuantity::Field || q == MapQuantity::Drift || q == MapQuantity::IonFraction;
+  render::Series mean{"2D, mean over x", render::SeriesStyle::Line,
+                      of_ions ? render::palette::ion : render::palette::neutral, 2.0f, {}, {}, {}};
   for (int j = 0; j < m.nz; ++j) {
     double sum = 0;
     int count = 0;
@@ -220,13 +222,13 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
   render::Series initial = profile_series(q, eq, c.eps, xi_factor, look, z_scale);
   initial.label = "1D equilibrium, t̃ = 0";
   initial.style = render::SeriesStyle::Dashed;
-  initial.color = render::palette::grey;
+  initial.color = render::palette::initial;
   initial.width = 1.5f;
   m.profile.series.push_back(initial);
   for (size_t k = 0; k < refs.size(); ++k) {
     render::Series r = profile_series(q, refs[k].second, c.eps, xi_factor, look, z_scale);
     r.label = refs[k].first;
-    r.color = render::palette::cycle(k + 2);  // green on: blue and vermillion are the 2D mean and the ions
+    r.color = render::palette::reference_shade(k);
     r.width = 1.5f;
     m.profile.series.push_back(r);
   }
@@ -235,12 +237,12 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
   const auto& N = s.neutrals();
   const auto& I = s.ions();
   if (o.overlay == "particles" || o.overlay == "neutrals") {
-    render::MapPoints p{"neutrals", render::palette::blue, {}, {}, N.size() < 20000 ? 2 : 1};
+    render::MapPoints p{"neutrals", render::palette::neutral, {}, {}, N.size() < 20000 ? 2 : 1};
     for (size_t a = 0; a < N.size(); ++a) p.x.push_back(N.x[a] * z_scale), p.z.push_back(N.z[a] * z_scale);
     m.points.push_back(std::move(p));
   }
   if (o.overlay == "particles" || o.overlay == "ions") {
-    render::MapPoints p{"ions", render::palette::vermillion, {}, {}, I.size() < 20000 ? 2 : 1};
+    render::MapPoints p{"ions", render::palette::ion, {}, {}, I.size() < 20000 ? 2 : 1};
     for (size_t a = 0; a < I.size(); ++a) p.x.push_back(I.x[a] * z_scale), p.z.push_back(I.z[a] * z_scale);
     m.points.push_back(std::move(p));
   }
