@@ -96,6 +96,96 @@ Profile equilibrium(double alpha0, double eps, double z_max) {
   return p;
 }
 
+// Beside the map: the x-average of its rows against the 1D equilibrium and the references.
+void add_side_profile(render::ScalarMap& m, MapQuantity q, const Look& look,
+                      const sph2d::Sph2dConfig& c, const Layer2dReferences& refs,
+                      double xi_factor, double z_scale) {
+  const bool of_ions = q == MapQuantity::Field || q == MapQuantity::Drift || q == MapQuantity::IonFraction;
+  render::Series mean{"2D, mean over x", render::SeriesStyle::Line,
+                      of_ions ? render::palette::ion : render::palette::neutral, 2.0f, {}, {}, {}};
+  for (int j = 0; j < m.nz; ++j) {
+    double sum = 0;
+    int count = 0;
+    for (int i = 0; i < m.nx; ++i) {
+      const double v = m.values[size_t(j) * m.nx + i];
+      if (std::isfinite(v)) sum += v, ++count;
+    }
+    if (count == m.nx) {
+      mean.x.push_back(sum / count);
+      mean.y.push_back(m.z1 - (j + 0.5) * (m.z1 - m.z0) / m.nz);
+    }
+  }
+  m.profile.series.clear();
+  const Profile eq = equilibrium(c.alpha0, c.eps, c.z_edge);
+  render::Series initial = profile_series(q, eq, c.eps, xi_factor, look, z_scale);
+  initial.label = "1D equilibrium, t̃ = 0";
+  initial.style = render::SeriesStyle::Dashed;
+  initial.color = render::palette::initial;
+  initial.width = 1.5f;
+  m.profile.series.push_back(initial);
+  for (size_t k = 0; k < refs.size(); ++k) {
+    render::Series r = profile_series(q, refs[k].second, c.eps, xi_factor, look, z_scale);
+    r.label = refs[k].first;
+    r.color = render::palette::reference_shade(k);
+    r.width = 1.5f;
+    m.profile.series.push_back(r);
+  }
+  m.profile.series.push_back(mean);
+}
+
+// Particles over the map, in the 1D palette.
+void add_particles(render::ScalarMap& m, const sph2d::Sph2dSolver& s, const std::string& overlay,
+                   double z_scale) {
+  const auto& N = s.neutrals();
+  const auto& I = s.ions();
+  if (overlay == "particles" || overlay == "neutrals") {
+    render::MapPoints p{"neutrals", render::palette::neutral, {}, {}, N.size() < 20000 ? 2 : 1};
+    for (size_t a = 0; a < N.size(); ++a) p.x.push_back(N.x[a] * z_scale), p.z.push_back(N.z[a] * z_scale);
+    m.points.push_back(std::move(p));
+  }
+  if (overlay == "particles" || overlay == "ions") {
+    render::MapPoints p{"ions", render::palette::ion, {}, {}, I.size() < 20000 ? 2 : 1};
+    for (size_t a = 0; a < I.size(); ++a) p.x.push_back(I.x[a] * z_scale), p.z.push_back(I.z[a] * z_scale);
+    m.points.push_back(std::move(p));
+  }
+}
+
+// One arrow per cell of about kArrowCellPixels: the cell averages of the velocity or drift.
+void add_arrows(render::ScalarMap& m, const sph2d::LayerMapInput& in, const Layer2dMapOptions& o,
+                const TildeUnits& u, const sph2d::Sph2dConfig& c, double z_scale) {
+  const double z_half = sph2d::layer_map_half_height(c);
+  const bool drift = o.arrows == "drift";
+  const int ax = std::max(1, int(m.nx / kArrowCellPixels)), az = std::max(1, int(m.nz / kArrowCellPixels));
+  const sph2d::PixelGrid cells = sph2d::layer_pixel_grid(c.lx, z_half, ax, az);
+  const sph2d::VectorMap v = sph2d::layer_vector_map(
+      in, drift ? sph2d::ArrowField::Drift : sph2d::ArrowField::Velocity, cells);
+  const double to_unit = drift ? (o.physical ? u.vd / 1e3 : 1.0) : (o.physical ? u.velocity / 1e3 : 1.0);
+  // one cell's length is the 90th percentile of the speeds; the longest are capped there
+  std::vector<double> speeds;
+  for (size_t k = 0; k < v.ux.size(); ++k)
+    if (std::isfinite(v.ux[k])) speeds.push_back(std::hypot(v.ux[k], v.uz[k]) * to_unit);
+  std::sort(speeds.begin(), speeds.end());
+  const double typical = speeds.empty() ? 0.0 : speeds[size_t(0.9 * (speeds.size() - 1))];
+  const double cell_px = std::min(double(m.nx) / ax, double(m.nz) / az);
+  m.arrows.pixels_per_unit = typical > 0 ? 0.9 * cell_px / typical : 1.0;
+  m.arrows.max_pixels = 0.9 * cell_px;
+  m.arrows.label = std::string(drift ? "drift" : "velocity") + ", one cell = " + number(typical) +
+                   (drift ? (o.physical ? " km/s" : " ṽ_d") : (o.physical ? " km/s" : " z̃/t̃")) +
+                   " (longer ones capped)";
+  for (int j = 0; j < az; ++j)
+    for (int i = 0; i < ax; ++i) {
+      const size_t k = size_t(j) * ax + i;
+      const double ux = v.ux[k] * to_unit, uz = v.uz[k] * to_unit;
+      // the tail half the drawn length back, so that the arrow centres on its cell
+      const double speed = std::hypot(ux, uz);
+      const double back = speed > 0 ? 0.5 * std::min(speed * m.arrows.pixels_per_unit, m.arrows.max_pixels) / speed : 0.0;
+      m.arrows.x.push_back(cells.x_centre(i) * z_scale - back * ux * (m.x1 - m.x0) / m.nx);
+      m.arrows.z.push_back(cells.z_centre(j) * z_scale - back * uz * (m.z1 - m.z0) / m.nz);
+      m.arrows.ux.push_back(ux);
+      m.arrows.uz.push_back(uz);
+    }
+}
+
 }  // namespace
 
 const std::vector<std::string>& layer2d_overlays() {
@@ -191,7 +281,7 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
     if (a == 0) a = 1;
     m.bar.min = -a, m.bar.max = a;
   }
-  if (look.log && std::isnan(o.min)) {  // at most four decades below the largest value
+  if (look.log && std::isnan(o.min)) {  // at most three decades below the largest value
     double lo = 0, hi = 0;
     render::colour_range(m, lo, hi);
     m.bar.min = std::max(lo, hi * 1e-3);
@@ -201,83 +291,9 @@ render::ScalarMap layer2d_scalar_map(const sph2d::Sph2dSolver& s, const Params& 
     render::colour_range(m, lo, hi);
     m.profile.x.min = lo, m.profile.x.max = hi;  // the bar's range
   }
-  // x-average of the map per row against the 1D solutions
-  const bool of_ions = q == MapQuantity::Field || q == MapQuantity::Drift || q == MapQuantity::IonFraction;
-  render::Series mean{"2D, mean over x", render::SeriesStyle::Line,
-                      of_ions ? render::palette::ion : render::palette::neutral, 2.0f, {}, {}, {}};
-  for (int j = 0; j < m.nz; ++j) {
-    double sum = 0;
-    int count = 0;
-    for (int i = 0; i < m.nx; ++i) {
-      const double v = m.values[size_t(j) * m.nx + i];
-      if (std::isfinite(v)) sum += v, ++count;
-    }
-    if (count == m.nx) {
-      mean.x.push_back(sum / count);
-      mean.y.push_back(m.z1 - (j + 0.5) * (m.z1 - m.z0) / m.nz);
-    }
-  }
-  m.profile.series.clear();
-  const Profile eq = equilibrium(c.alpha0, c.eps, c.z_edge);
-  render::Series initial = profile_series(q, eq, c.eps, xi_factor, look, z_scale);
-  initial.label = "1D equilibrium, t̃ = 0";
-  initial.style = render::SeriesStyle::Dashed;
-  initial.color = render::palette::initial;
-  initial.width = 1.5f;
-  m.profile.series.push_back(initial);
-  for (size_t k = 0; k < refs.size(); ++k) {
-    render::Series r = profile_series(q, refs[k].second, c.eps, xi_factor, look, z_scale);
-    r.label = refs[k].first;
-    r.color = render::palette::reference_shade(k);
-    r.width = 1.5f;
-    m.profile.series.push_back(r);
-  }
-  m.profile.series.push_back(mean);
-  // particles and arrows over the map
-  const auto& N = s.neutrals();
-  const auto& I = s.ions();
-  if (o.overlay == "particles" || o.overlay == "neutrals") {
-    render::MapPoints p{"neutrals", render::palette::neutral, {}, {}, N.size() < 20000 ? 2 : 1};
-    for (size_t a = 0; a < N.size(); ++a) p.x.push_back(N.x[a] * z_scale), p.z.push_back(N.z[a] * z_scale);
-    m.points.push_back(std::move(p));
-  }
-  if (o.overlay == "particles" || o.overlay == "ions") {
-    render::MapPoints p{"ions", render::palette::ion, {}, {}, I.size() < 20000 ? 2 : 1};
-    for (size_t a = 0; a < I.size(); ++a) p.x.push_back(I.x[a] * z_scale), p.z.push_back(I.z[a] * z_scale);
-    m.points.push_back(std::move(p));
-  }
-  if (o.arrows != "none") {
-    const bool drift = o.arrows == "drift";
-    const int ax = std::max(1, int(m.nx / kArrowCellPixels)), az = std::max(1, int(m.nz / kArrowCellPixels));
-    const sph2d::PixelGrid cells = sph2d::layer_pixel_grid(c.lx, z_half, ax, az);
-    const sph2d::VectorMap v = sph2d::layer_vector_map(
-        in, drift ? sph2d::ArrowField::Drift : sph2d::ArrowField::Velocity, cells);
-    const double to_unit = drift ? (o.physical ? u.vd / 1e3 : 1.0) : (o.physical ? u.velocity / 1e3 : 1.0);
-    // one cell's length is the 90th percentile of the speeds; the longest are capped there
-    std::vector<double> speeds;
-    for (size_t k = 0; k < v.ux.size(); ++k)
-      if (std::isfinite(v.ux[k])) speeds.push_back(std::hypot(v.ux[k], v.uz[k]) * to_unit);
-    std::sort(speeds.begin(), speeds.end());
-    const double typical = speeds.empty() ? 0.0 : speeds[size_t(0.9 * (speeds.size() - 1))];
-    const double cell_px = std::min(double(m.nx) / ax, double(m.nz) / az);
-    m.arrows.pixels_per_unit = typical > 0 ? 0.9 * cell_px / typical : 1.0;
-    m.arrows.max_pixels = 0.9 * cell_px;
-    m.arrows.label = std::string(drift ? "drift" : "velocity") + ", one cell = " + number(typical) +
-                     (drift ? (o.physical ? " km/s" : " ṽ_d") : (o.physical ? " km/s" : " z̃/t̃")) +
-                     " (longer ones capped)";
-    for (int j = 0; j < az; ++j)
-      for (int i = 0; i < ax; ++i) {
-        const size_t k = size_t(j) * ax + i;
-        const double ux = v.ux[k] * to_unit, uz = v.uz[k] * to_unit;
-        // the tail half the drawn length back, so that the arrow centres on its cell
-        const double speed = std::hypot(ux, uz);
-        const double back = speed > 0 ? 0.5 * std::min(speed * m.arrows.pixels_per_unit, m.arrows.max_pixels) / speed : 0.0;
-        m.arrows.x.push_back(cells.x_centre(i) * z_scale - back * ux * (m.x1 - m.x0) / m.nx);
-        m.arrows.z.push_back(cells.z_centre(j) * z_scale - back * uz * (m.z1 - m.z0) / m.nz);
-        m.arrows.ux.push_back(ux);
-        m.arrows.uz.push_back(uz);
-      }
-  }
+  add_side_profile(m, q, look, c, refs, xi_factor, z_scale);
+  add_particles(m, s, o.overlay, z_scale);
+  if (o.arrows != "none") add_arrows(m, in, o, u, c, z_scale);
   return m;
 }
 
