@@ -80,7 +80,7 @@ TEST(Maps2dOutputs, SceneFramesAndMoviesOfTheLayerAreMaps) {
   EXPECT_EQ(h, 270);
   EXPECT_NE(r.output.find("false"), std::string::npos) << r.output;  // map:T refused
   EXPECT_NE(r.output.find("ion_fraction"), std::string::npos) << r.output;
-  if (ffmpeg) EXPECT_NE(r.output.find("frames\t2"), std::string::npos) << r.output;  // t~ = 0.05, 0.1
+  if (ffmpeg) EXPECT_NE(r.output.find("frames\t3"), std::string::npos) << r.output;  // t~ = 0, 0.05, 0.1
 }
 
 }  // namespace

@@ -273,7 +273,7 @@ TEST(FrameHonesty, FluxBudgetSplitsCarriedAndEscapedWithAZeroDriftWhenNothingIsL
   Diagnostics first, now;
   first.values = {{"flux", 4.0}, {"flux_carried", 4.0}, {"flux_escaped", 0.0}};
   now.values = {{"flux", 3.5}, {"flux_carried", 3.5}, {"flux_escaped", 0.5}};
-  const auto lines = hud_lines(1.0, now, first, params);
+  const auto lines = hud_lines(1.0, now, first, params, params.tilde_units());
   auto value_of = [&](const std::string& key) {
     for (const auto& l : lines)
       if (l.key == key) return l.value;

@@ -39,7 +39,7 @@ const char* kEscape = "--set ion_c_prime=0 --set sph_cloud_edge=3 --set sph_part
 TEST(FollowIon, SphCommandWritesTheHistoryAndPrintsTheEscape) {
   const fs::path d = temp_dir();
   const Result r = run(std::string("sph ") + kEscape + " --times 0.1,0.25 --follow 14 --quiet" +
-                       " --frames " + (d / "frames").string() + " --layout full --out " + d.string());
+                       " --frames " + (d / "frames").string() + " --frame-count 2 --layout full --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("ion 14: cloud -> escaped at t~ = "), std::string::npos) << r.output;
   const auto rows = lines_of(d / "follow_ion_14.csv");
