@@ -45,11 +45,13 @@ class RunPictures {
  private:
   render::FrameData build_frame(Run& run);
   render::Renderer& renderer();
+  // The picture of the run's state in a layout: the 2D layer's map, else build()'s frame.
+  render::Image picture(Run& run, const std::string& layout);
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::MovieWriter> movie_;
+  std::string movie_spec_;  // the layout as given (a 2D layer's map: parse_layer2d_map_spec)
   std::vector<double> movie_times_;  // t~ of each frame
   double movie_yr_per_tilde_ = 0;
-  render::Layout movie_layout_ = render::Layout::Profiles;
   int width_ = 1280, height_ = 720;
   bool physical_ = false;
   std::unique_ptr<IonTracker> trails_;  // the SPH frames' ion tracker
