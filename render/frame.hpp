@@ -49,11 +49,13 @@ struct PointerInput {
 
 struct RendererOptions {
   std::string font_path;  // empty: DejaVu Sans of fonts-dejavu-core
+  float text_scale = 1.0f;  // text (and its margins) times this; the window's large-text mode
 };
 
 class Renderer {
  public:
-  // Creates the off-screen context and the font atlas; font sizes follow height / 720.
+  // Creates the off-screen context and the font atlas; font sizes follow height / 720
+  // (times options.text_scale).
   Renderer(int width, int height, const RendererOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -69,6 +71,9 @@ class Renderer {
                       const std::function<void()>& controls);
   // Geometry of a frame in a layout, as render() lays it out.
   FrameGeometry geometry(const FrameData& frame, Layout layout) const;
+  // The fonts and theme frames are drawn with (for parts drawn by `controls`).
+  const Fonts& fonts() const;
+  const Theme& theme() const;
 
  private:
   GlContext context_;

@@ -4,15 +4,28 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/pictures/frame_schedule.hpp"
+#include "app/pictures/hud_units.hpp"
+#include "app/pictures/layer2d_map.hpp"
 #include "app/pictures/paper_figures.hpp"
 #include "app/pictures/profile_frames.hpp"
 #include "app/pictures/sph_frame.hpp"
 #include "solver/sph/sph_solver.hpp"
+#include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::app {
 
 RunPictures::RunPictures() = default;
-RunPictures::~RunPictures() = default;
+RunPictures::~RunPictures() {
+  if (!movie_) return;
+  try {
+    const std::string path = movie_->path();
+    const int n = movie_stop();
+    std::printf("the session ended with a movie recording: wrote its %d frames to %s\n", n, path.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+  }
+}
 
 void RunPictures::set_size(int width, int height) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
@@ -28,7 +41,18 @@ render::Renderer& RunPictures::renderer() {
   return *renderer_;
 }
 
+IonTracker& RunPictures::tracker() {
+  if (!trails_) trails_ = std::make_unique<IonTracker>();
+  return *trails_;
+}
+
 render::FrameData RunPictures::build(Run& run) {
+  render::FrameData f = build_frame(run);
+  if (physical_) hud_in_physical_units(f.hud, run.clock_units());
+  return f;
+}
+
+render::FrameData RunPictures::build_frame(Run& run) {
   Solver& s = run.solver();
   if (const auto* sph_solver = dynamic_cast<const sph::SphSolver*>(&s)) {
     std::vector<std::pair<std::string, Profile>> refs;
@@ -36,9 +60,10 @@ render::FrameData RunPictures::build(Run& run) {
     std::vector<std::string> log;
     for (const auto& e : run.log()) log.push_back(e.text);
     if (log.size() > 8) log.erase(log.begin(), log.end() - 8);
-    if (!trails_) trails_ = std::make_unique<ParticleTrails>();
-    return sph_frame(*sph_solver, run.params(), run.clock_units(), physical_, refs, run.initial_profile(),
-                     run.first_diagnostics(), log, trails_.get());
+    render::FrameData f = sph_frame(*sph_solver, run.params(), run.clock_units(), physical_, refs,
+                                    run.initial_profile(), run.first_diagnostics(), log, &tracker());
+    for (const auto& m : tracker().take_messages()) run.note(m);
+    return f;
   }
   const Profile now = s.profile();
   std::vector<Profile> refs;
@@ -46,7 +71,7 @@ render::FrameData RunPictures::build(Run& run) {
   std::vector<ProfileCurve> curves;
   for (size_t i = 0; i < refs.size(); ++i)
     curves.push_back({run.references()[i]->name() + " (reference)", &refs[i],
-                      render::palette::cycle(i + 1), render::SeriesStyle::Line, 1.5f});
+                      render::palette::reference_shade(i), render::SeriesStyle::Line, 1.5f});
   std::vector<std::string> log;
   const auto& entries = run.log();
   for (size_t i = entries.size() > 8 ? entries.size() - 8 : 0; i < entries.size(); ++i) {
@@ -62,27 +87,45 @@ render::FrameData RunPictures::build(Run& run) {
   size_t at = std::min<size_t>(1, f.hud.size());
   for (size_t i = 0; i < refs.size(); ++i)
     f.hud.insert(f.hud.begin() + long(at++), {"B vs " + run.references()[i]->name(),
-                                              b_error_line(now, refs[i], run.params())});
+                                              b_error_line(now, refs[i], run.params()), true});
   return f;
 }
 
+render::Image RunPictures::picture(Run& run, const std::string& layout) {
+  if (const auto* layer2d = dynamic_cast<const sph2d::Sph2dSolver*>(&run.solver())) {
+    Layer2dMapOptions o = parse_layer2d_map_spec(layout);
+    o.physical = physical_;
+    o.threads = std::max(1, layer2d->config().threads);
+    Layer2dReferences refs;
+    for (Solver* r : run.references()) refs.emplace_back(r->name() + " (reference)", r->profile());
+    return layer2d_map_picture(renderer(), *layer2d, run.params(), o, refs);
+  }
+  return renderer().render(build(run), render::parse_layout(layout));
+}
+
 void RunPictures::frame(Run& run, const std::string& path, const std::string& layout) {
-  const render::Layout l = render::parse_layout(layout);
-  render::write_png(path, renderer().render(build(run), l));
+  render::write_png(path, picture(run, layout));
 }
 
 void RunPictures::movie_start(const std::string& path, int fps, const std::string& layout) {
   if (movie_) throw std::runtime_error("a movie is already recording to " + movie_->path());
   if (fps < 1 || fps > 120) throw std::runtime_error("movie fps must be in [1, 120]");
-  movie_layout_ = render::parse_layout(layout);
+  if (layout.rfind("map:", 0) == 0)  // checked now, drawn for a 2D layer
+    parse_layer2d_map_spec(layout);
+  else
+    render::parse_layout(layout);
+  movie_spec_ = layout;
   render::MovieOptions opt;
   opt.fps = fps;
   movie_ = std::make_unique<render::MovieWriter>(path, width_, height_, opt);
+  movie_times_.clear();
 }
 
 void RunPictures::movie_frame(Run& run) {
   if (!movie_) throw std::runtime_error("no movie is recording: call movie_start(path) first");
-  movie_->add(renderer().render(build(run), movie_layout_));
+  movie_->add(picture(run, movie_spec_));
+  movie_times_.push_back(run.time());
+  movie_yr_per_tilde_ = run.clock_units().time / si::yr;
 }
 
 int RunPictures::movie_stop() {
@@ -90,6 +133,7 @@ int RunPictures::movie_stop() {
   const int n = movie_->frames();
   auto m = std::move(movie_);
   m->finish();
+  write_frame_times(frame_times_path(m->path()), movie_times_, movie_yr_per_tilde_);
   return n;
 }
 

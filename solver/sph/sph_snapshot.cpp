@@ -1,5 +1,6 @@
 #include "solver/sph/sph_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,9 @@ SolverState SphSolver::snapshot() const {
   std::vector<double> bared;
   for (const auto& e : bared_) bared.insert(bared.end(), {e.t_tilde, double(e.step), double(e.id), e.z_tilde});
   st.arrays.emplace_back("bared_events", bared);
+  std::vector<double> exits;  // the exit velocity and flux of each event
+  for (const auto& e : bared_) exits.insert(exits.end(), {e.v_tilde, e.flux_tilde});
+  st.arrays.emplace_back("bared_events_exit", exits);
   energy_->save(n_, st);  // energy equation: u, its rate, the boundary's force accelerations
   st.scalars = {{"t_code", t_},
                 {"dt_prev", dt_prev_},
@@ -60,6 +64,8 @@ SolverState SphSolver::snapshot() const {
                 {"escaped", double(escaped_)},
                 {"entered_envelope", double(entered_envelope_)},
                 {"escaped_flux", escaped_flux_},
+                {"boundary_field", double(int(cfg_.boundary_field))},
+                {"reflected", double(reflected_)},
                 {"rho_floor", rho_floor_},
                 {"particles", double(cfg_.particles)},
                 {"alpha0", cfg_.alpha0},
@@ -80,6 +86,17 @@ void SphSolver::restore(const SolverState& st) {
     throw std::runtime_error("sph snapshot was made with sph_particles = " +
                              std::to_string(st.scalar("particles")) +
                              " and another alpha0; set them to match");
+  // the edge's kind (snapshots before the closed edge carry none: an open edge)
+  const bool has_field = std::any_of(st.scalars.begin(), st.scalars.end(),
+                                     [](const auto& kv) { return kv.first == "boundary_field"; });
+  const long field = has_field ? st.integer("boundary_field", 0, 3) : -1;
+  const bool closed_file = field == long(SphConfig::BoundaryField::Closed);
+  if (closed_file != cfg_.closed() || (has_field && field != long(cfg_.boundary_field))) {
+    static const char* const kNames[] = {"constant", "alpha", "envelope", "closed"};
+    const std::string in_file = has_field ? kNames[field] : "absent (an older snapshot: open)";
+    st.refuse("boundary_field", "is " + in_file + " but the solver's sph_boundary_field is " +
+                                    kNames[int(cfg_.boundary_field)] + "; set it to match");
+  }
   // Everything is checked into locals first: a refused snapshot leaves the solver as it was.
   Neutrals n = n_;
   Ions i = i_;
@@ -105,6 +122,14 @@ void SphSolver::restore(const SolverState& st) {
       st.refuse("bared_events", "event " + std::to_string(k / 4) + " has a step or id that is not a whole number in range");
     bared_events.push_back({bared[k], long(bared[k + 1]), long(bared[k + 2]), bared[k + 3]});
   }
+  // Snapshots made before the exit velocity was kept have no bared_events_exit: zeros.
+  const bool has_exits = std::any_of(st.arrays.begin(), st.arrays.end(),
+                                     [](const auto& a) { return a.first == "bared_events_exit"; });
+  if (has_exits) {
+    const auto& exits = st.finite_array("bared_events_exit", 2 * bared_events.size());
+    for (size_t k = 0; k < bared_events.size(); ++k)
+      bared_events[k].v_tilde = exits[2 * k], bared_events[k].flux_tilde = exits[2 * k + 1];
+  }
   const double t = st.real("t_code", 0.0, kMaxRestoredTime);
   const double dt_prev = st.real("dt_prev", 0.0, kMaxRestoredTime);
   const long steps = st.integer("steps", 0, kMaxRestoredCount);
@@ -116,6 +141,7 @@ void SphSolver::restore(const SolverState& st) {
   const long entered_envelope = st.integer("entered_envelope", 0, kMaxRestoredCount);
   const double escaped_flux = st.real("escaped_flux", -kMaxRestoredReal, kMaxRestoredReal);
   const double rho_floor = st.real("rho_floor", 0.0, kMaxRestoredReal);
+  const long reflected = has_field ? st.integer("reflected", 0, kMaxRestoredCount) : 0;
   auto term = [&](const char* key) {  // a time-step term may be infinite (no such limit)
     const double x = st.scalar(key);
     if (std::isnan(x)) st.refuse(key, "is NaN");
@@ -143,6 +169,7 @@ void SphSolver::restore(const SolverState& st) {
   escaped_ = escaped;
   entered_envelope_ = entered_envelope;
   escaped_flux_ = escaped_flux;
+  reflected_ = reflected;
   rho_floor_ = rho_floor;
   terms_ = terms;
 }
