@@ -23,7 +23,8 @@ std::vector<std::string> scene_files() {
 std::string reduced_size() {
   std::string sets;
   const std::pair<const char*, const char*> small[] = {
-      {"fd_points", "300"}, {"grid_points", "300"}, {"sph_particles", "200"}};
+      {"fd_points", "300"}, {"grid_points", "300"}, {"sph_particles", "200"},
+      {"sph2d_particles", "2048"}};
   for (const auto& [name, value] : small)
     if (adl::find_param(name)) sets += std::string(" --set ") + name + "=" + value;
   return sets;
