@@ -53,4 +53,15 @@ inline std::filesystem::path unique_temp_dir(const std::string& name) {
   return d;
 }
 
+// The frames ffprobe counts in a movie (-1 if it cannot read it).
+inline long movie_frame_count(const std::filesystem::path& movie) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=nb_read_frames -of csv=p=0 '" + movie.string() + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  long n = -1;
+  if (p && std::fscanf(p, "%ld", &n) != 1) n = -1;
+  if (p) pclose(p);
+  return n;
+}
+
 }  // namespace adl::testing

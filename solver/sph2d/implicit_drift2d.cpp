@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solver/sph2d/kernel2d.hpp"
+#include "solver/sph2d/magnetic_pressure.hpp"
 
 namespace adl::sph2d {
 
@@ -31,10 +32,7 @@ void ImplicitDrift2d::assemble(const Ions2d& ions, const CellGrid& grid,
                                const std::vector<double>& k, double p_surface, double dt) {
   const size_t n = ions.size();
   triplets_.clear();
-  auto weight = [&](size_t b) {
-    const double B = ions.B[b];
-    return (B * B - p_surface) / (ions.omega[b] * B * B);
-  };
+  auto weight = [&](size_t b) { return magnetic_pair_weight(ions.B[b], ions.omega[b], p_surface); };
   for (size_t a = 0; a < n; ++a) {
     const int ra = int(2 * a);
     if (!(k[a] > 0.0)) {  // held: dr = dt u

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solver/sph2d/kernel2d.hpp"
+#include "solver/sph2d/magnetic_pressure.hpp"
 #include "solver/sph2d/parallel.hpp"
 #include "solver/sph2d/slab_gravity.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
@@ -18,10 +19,7 @@ void Sph2dSolver::magnetic_force_and_drift() {
   [[maybe_unused]] const int adl_threads = cfg_.threads;
   const long n = long(i_.size());
   const double ps = pb_surface_;
-  auto weight = [&](size_t b) {
-    const double B = i_.B[b];
-    return (B * B - ps) / (i_.omega[b] * B * B);
-  };
+  auto weight = [&](size_t b) { return magnetic_pair_weight(i_.B[b], i_.omega[b], ps); };
   ADL_PARALLEL_FOR
   for (long a = 0; a < n; ++a) {
     double fx = 0, fz = 0;
@@ -35,9 +33,9 @@ void Sph2dSolver::magnetic_force_and_drift() {
     });
     i_.fx[a] = i_.flux[a] * fx;
     i_.fz[a] = i_.flux[a] * fz;
-    const double denom = 2.0 * i_.rho_n[a] * i_.rho_i[a];
-    const bool drifts = cfg_.drift && denom > 0.0;
-    const double c = drifts ? cfg_.tau * i_.B[a] / (i_.flux[a] * denom) : 0.0;
+    const double c = cfg_.drift ? drift_coefficient(cfg_.tau, i_.B[a], i_.flux[a], i_.rho_n[a],
+                                                    i_.rho_i[a])
+                                : 0.0;
     i_.vdx[a] = c * i_.fx[a];
     i_.vdz[a] = c * i_.fz[a];
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solver/sph2d/implicit_drift2d.hpp"
+#include "solver/sph2d/magnetic_pressure.hpp"
 #include "solver/sph2d/sph2d_solver.hpp"
 
 namespace adl::sph2d {
@@ -87,10 +88,8 @@ void Sph2dSolver::move_ions(double dt) {
   }
   if (implicit_ && cfg_.drift) {  // (the relaxation holds the flux frozen)
     drift_k_.resize(n);
-    for (size_t a = 0; a < n; ++a) {
-      const double denom = 2.0 * i_.rho_n[a] * i_.rho_i[a];
-      drift_k_[a] = denom > 0.0 ? cfg_.tau * i_.B[a] / (i_.flux[a] * denom) : 0.0;
-    }
+    for (size_t a = 0; a < n; ++a)
+      drift_k_[a] = drift_coefficient(cfg_.tau, i_.B[a], i_.flux[a], i_.rho_n[a], i_.rho_i[a]);
     drift_iterations_ +=
         implicit_->solve(i_, grid_i_, drift_k_, pb_surface_, dt, cfg_.threads, step_dx_,
                          step_dz_).iterations;

@@ -31,16 +31,6 @@ CommandResult run(const std::string& args, const std::string& env = "") {
                                    " " + args);
 }
 
-long probe_frame_count(const fs::path& movie) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames -of csv=p=0 '" + movie.string() + "'";
-  FILE* p = popen(cmd.c_str(), "r");
-  long n = -1;
-  if (p && std::fscanf(p, "%ld", &n) != 1) n = -1;
-  if (p) pclose(p);
-  return n;
-}
-
 // The t~ column of M_frames.csv ("frame,t_tilde,t_yr").
 std::vector<double> frame_times(const fs::path& csv) {
   std::ifstream f(csv);
@@ -72,7 +62,7 @@ TEST(Movie, FrameCountGivesThatManyFramesEvenlySpacedFromStartToEnd) {
   const CommandResult r = run(std::string(kFd) + "--out " + d.string() + " --movie " +
                               (d / "m.mp4").string() + " --frame-count 11");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(probe_frame_count(d / "m.mp4"), 11);
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "m.mp4"), 11);
   const std::vector<double> t = frame_times(d / "m_frames.csv");
   ASSERT_EQ(t.size(), 11u);
   expect_evenly_spaced(t, 0.0, 0.1);
@@ -87,7 +77,7 @@ TEST(Movie, FrameDtSpacesTheFramesByItUpToTheLastOutputTime) {
                               (d / "m.mp4").string() + " --frame-dt 0.3 --frames " +
                               (d / "png").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(probe_frame_count(d / "m.mp4"), 4);  // t~ = 0, 0.3, 0.6, 0.9
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "m.mp4"), 4);  // t~ = 0, 0.3, 0.6, 0.9
   const std::vector<double> t = frame_times(d / "m_frames.csv");
   ASSERT_EQ(t.size(), 4u);
   expect_evenly_spaced(t, 0.0, 0.3);
@@ -107,7 +97,7 @@ TEST(Movie, DefaultIsFiveSecondsAtTheFrameRateNotOneFramePerOutputTime) {
   const CommandResult r = run(std::string(kFd) + "--out " + d.string() + " --movie " +
                               (d / "m.mp4").string() + " --fps 10");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(probe_frame_count(d / "m.mp4"), 50);  // 5 s x 10 fps, over two output times
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "m.mp4"), 50);  // 5 s x 10 fps, two outputs
   const std::vector<double> t = frame_times(d / "m_frames.csv");
   ASSERT_EQ(t.size(), 50u);
   expect_evenly_spaced(t, 0.0, 1.0 / 49);
@@ -122,7 +112,7 @@ TEST(Movie, SphFramesAreEvenlySpacedInTime) {
   const CommandResult r = run("sph --set sph_particles=200 --times 0.04 --size 160x96 --out " +
                               d.string() + " --movie " + (d / "s.mp4").string() + " --frame-count 9");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(probe_frame_count(d / "s.mp4"), 9);
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "s.mp4"), 9);
   const std::vector<double> t = frame_times(d / "s_frames.csv");
   ASSERT_EQ(t.size(), 9u);
   expect_evenly_spaced(t, 0.0, 0.005);
@@ -142,7 +132,7 @@ TEST(Movie, SceneMovieWithFrameDtIsEvenlySpacedFromItsStart) {
   const CommandResult r = run("run " + scene.string() + " --quiet --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("frames=5"), std::string::npos) << r.output;  // 0.01 + k 0.0075, k <= 4
-  EXPECT_EQ(probe_frame_count(d / "m.mp4"), 5);
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "m.mp4"), 5);
   const std::vector<double> t = frame_times(d / "m_frames.csv");
   ASSERT_EQ(t.size(), 5u);
   expect_evenly_spaced(t, 0.01, 0.0075);
@@ -240,7 +230,7 @@ TEST(Movie, BoundedQueueDeliversEveryFrame) {
     m.add(adl::render::Image{33, 17, std::vector<uint8_t>(33 * 17 * 4, uint8_t(6 * i))});
   m.finish();
   EXPECT_EQ(m.frames(), 40);
-  EXPECT_EQ(probe_frame_count(d / "q.mp4"), 40);
+  EXPECT_EQ(adl::testing::movie_frame_count(d / "q.mp4"), 40);
   fs::remove_all(d);
 }
 

@@ -40,16 +40,6 @@ bool png_size(const fs::path& path, int& w, int& h) {
   return stbi_info(path.string().c_str(), &w, &h, &n) == 1;
 }
 
-long probe_frame_count(const fs::path& movie) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames -of csv=p=0 '" + movie.string() + "'";
-  FILE* p = popen(cmd.c_str(), "r");
-  long n = -1;
-  if (p && std::fscanf(p, "%ld", &n) != 1) n = -1;
-  if (p) pclose(p);
-  return n;
-}
-
 const char* kFd = "fd --set fd_points=200 --times 0,0.5,1 ";
 
 TEST(RenderCli, FdWritesFramesLastPngAndMovie) {
@@ -71,7 +61,7 @@ TEST(RenderCli, FdWritesFramesLastPngAndMovie) {
   EXPECT_EQ(read_file(d / "last.png"), read_file(d / "frames" / "fd_00002.png"));
   EXPECT_NE(read_file(d / "frames" / "fd_00000.png"), read_file(d / "frames" / "fd_00002.png"));
   if (!adl::render::find_executable("ffprobe").empty()) {
-    EXPECT_EQ(probe_frame_count(d / "fd.mp4"), 3);
+    EXPECT_EQ(adl::testing::movie_frame_count(d / "fd.mp4"), 3);
   } else {
     EXPECT_NE(r.output.find("going on without the movie"), std::string::npos) << r.output;
   }
